@@ -112,6 +112,52 @@ ppp:
   max_gap_s: 600.0
   min_arc_epochs: 5
 
+# michi pod: the network POD (orbits, clocks, stations, troposphere from undifferenced IF code
+# and phase of a station network; paper Table 5). The station model (troposphere pieces,
+# gradients, weighting, screening factor, preprocessing gaps) follows the ppp section.
+pod:
+  # Arc length in hours (24: the day; 30 = 3 + 24 + 3 h needs the neighbour days' RINEX).
+  arc_h: 24
+  # Processing interval (s): the network epochs of the clocks and the products.
+  interval_s: 300.0
+  # Elevation mask (degrees).
+  elevation_mask_deg: 10.0
+  # A priori IF code / phase standard deviation at zenith (m); sigma(e) = sigma / sin(e).
+  code_sigma_m: 0.3
+  phase_sigma_m: 0.003
+  # Systems used (G GPS, J QZSS).
+  systems: GJ
+  # Radiation-pressure model of GPS and of QZSS satellites (dynamics.srp names, e.g. ecom2,
+  # ecom9, apriori+ecom5).
+  srp_gps: ecom2
+  srp_qzss: ecom2
+  # A priori constraints of estimated force-model parameters, "PATTERN=SIGMA" (as
+  # fit.parameter_sigmas): e.g. the paper's ["ECOM.*=3e-10"] (0.3 nm/s^2).
+  parameter_sigmas: []
+  # Station datum: minimum (no-net-translation + no-net-rotation of the stations with SINEX
+  # coordinates) or fiducial (those stations constrained to their SINEX values).
+  datum: minimum
+  # Sigma of the NNT/NNR conditions, or of each fiducial coordinate (m).
+  datum_sigma_m: 0.001
+  # Sigma of the other a priori coordinates (m): loose.
+  loose_sigma_m: 10.0
+  # Iterations end when the largest orbit and station corrections are below this (m).
+  convergence_m: 0.002
+  max_iterations: 6
+  # Screening rounds after convergence (PPP's per-epoch rule per station).
+  max_screening_rounds: 4
+  # Worker threads (stations, satellites).
+  threads: 2
+  # Default inputs (relative to the data folder; michi pod --atx/--stations/--blq override):
+  # antenna files searched in order, station coordinates (SINEX; "" none), ocean loading (BLQ).
+  antennas: [antex/sidereon_igs20_gps_sats_plus_TRM59800_LEIAR20.atx, antex/orekit_igs20-small.atx, antex/orekit_igs14-small.atx, antex/ngs_abs.pcv]
+  stations: sinex/igs20P2131_wocov.snx
+  ocean_loading: tides/OLOAD_GO.BLQ
+  # IGS long product names CCC0PPPTTT_YYYYDDD0000_01D_05M_ORB.SP3: centre, project, solution.
+  centre: MIC
+  project: OPS
+  solution: FIN
+
 # michi spp: single point positioning from code and broadcast ephemerides (a priori for the POD).
 spp:
   # Processing interval (s): epochs at multiples of it in the day (0: every epoch).

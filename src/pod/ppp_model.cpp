@@ -90,28 +90,26 @@ void modelCandidate(const ModelContext& ctx, const EpochGeometry& g, const Recei
   bool ok = true;
   const auto satG = [&](const time::Epoch& t) {
     Eigen::Vector3d r;
-    if (!ctx.eph.position(s.prn, t, r)) {
+    if (!ctx.source.stateGcrs(s.prn, t, r)) {
       ok = false;
       return Eigen::Vector3d(0, 0, 0);
     }
-    return Eigen::Vector3d(ctx.env.at(t).itrsToGcrs * r);
+    return r;
   };
   const obs::LightTimeSolution lt = obs::solveLightTimeGcrs(satG, rc.tr, rc.rcvG, 10, 1e-11);
   if (!ok) {
     c.skip = "no orbit at epoch";
     return;
   }
-  const auto dts = ctx.eph.clock(s.prn, lt.emission);
+  const auto dts = ctx.source.clock_s(s.prn, lt.emission);
   if (!dts) {
     c.skip = "no clock at epoch";
     return;
   }
-  Eigen::Vector3d rI, vI;
-  ctx.eph.position(s.prn, lt.emission, rI, &vI);
+  Eigen::Vector3d rG, vG;
+  ctx.source.stateGcrs(s.prn, lt.emission, rG, &vG);
   const force::Environment envE = ctx.env.at(lt.emission);
-  // GCRS velocity: v = Q (v_rot + omega x r) (ITRS rates; polar-motion rate neglected).
-  const Eigen::Vector3d vG =
-      envE.itrsToGcrs * (vI + Eigen::Vector3d(0, 0, obs::kEarthRotationRate).cross(rI));
+  c.emission = lt.emission;
   const Eigen::Vector3d comG = lt.satellitePosition;
   const attitude::Attitude att = s.law->at(lt.emission, comG, vG, envE.sun);
   const Eigen::Vector3d apcG = obs::satelliteAntennaPosition(att, comG, s.pcoBody);
@@ -121,9 +119,11 @@ void modelCandidate(const ModelContext& ctx, const EpochGeometry& g, const Recei
   const frames::AzimuthElevation ae = frames::azimuthElevation(rv.geod, losI);
   c.elevation = ae.elevation_rad;
   c.e = losI / rho;
+  c.eGcrs = losG / rho;
   double corr = 0.0;
-  // Satellite clock with the relativistic eccentricity term (5.2): dt = dt_clk - 2 r.v/c^2.
-  corr -= kC * (*dts + obs::satelliteClockRelativity_s(rI, vI));
+  // Satellite clock with the relativistic eccentricity term (5.2): dt = dt_clk - 2 r.v/c^2
+  // (r.v is the same in GCRS and ITRS: r.(omega x r) = 0).
+  corr -= kC * (*dts + obs::satelliteClockRelativity_s(rG, vG));
   corr += obs::shapiroDelay_m(comG, rc.rcvG);
   addAntennaCorrections(ctx, s, att, apcG, rc, rv.geod, losI, c.e, corr);
   // Troposphere: T = m_h ZHD + m_w ZWD + m_g (G_N cos A + G_E sin A), GMF.
@@ -223,6 +223,17 @@ void computeOmc(const ModelContext& ctx, const ModelData& d) {
 }
 
 }  // namespace
+
+bool PreciseSatelliteSource::stateGcrs(const std::string& sat, const time::Epoch& t,
+                                       Eigen::Vector3d& r, Eigen::Vector3d* v) const {
+  Eigen::Vector3d rI, vI;
+  if (!eph_.position(sat, t, rI, v ? &vI : nullptr)) return false;
+  const Eigen::Matrix3d q = env_->at(t).itrsToGcrs;
+  r = q * rI;
+  // GCRS velocity: v = Q (v_rot + omega x r) (ITRS rates; polar-motion rate neglected).
+  if (v) *v = q * (vI + Eigen::Vector3d(0, 0, obs::kEarthRotationRate).cross(rI));
+  return true;
+}
 
 double secondsSince(Clock::time_point a) {
   return std::chrono::duration<double>(Clock::now() - a).count();

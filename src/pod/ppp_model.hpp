@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,47 @@ using Clock = std::chrono::steady_clock;
 
 // Wall time since a, in seconds.
 double secondsSince(Clock::time_point a);
+
+// Where the observation model takes the satellites from: precise products (PPP: SP3 + clock
+// files) or the orbits and clocks being estimated (the network POD).
+class SatelliteSource {
+ public:
+  virtual ~SatelliteSource() = default;
+  // Orbit and clock known for sat ("G05")?
+  virtual bool has(const std::string& sat) const = 0;
+  // GCRS position (m) of the centre of mass at t (GPST), and its GCRS velocity (m/s) when
+  // asked; false when there is none at t.
+  virtual bool stateGcrs(const std::string& sat, const time::Epoch& t, Eigen::Vector3d& r,
+                         Eigen::Vector3d* v = nullptr) const = 0;
+  // Satellite clock offset (s) at t (no relativistic term); nullopt when none.
+  virtual std::optional<double> clock_s(const std::string& sat, const time::Epoch& t) const = 0;
+  // Why has(sat) is false, for the warning ("no orbit", "no clock").
+  virtual std::string missing(const std::string& sat) const = 0;
+};
+
+// The precise products of PPP: SP3 orbits (ITRS, rotated to GCRS with the environment) and
+// clocks.
+class PreciseSatelliteSource final : public SatelliteSource {
+ public:
+  // The environment (for ITRS -> GCRS) may be given later, before the first stateGcrs().
+  explicit PreciseSatelliteSource(const obs::PreciseEphemeris& eph,
+                                  const force::EnvironmentProvider* env = nullptr)
+      : eph_(eph), env_(env) {}
+  void setEnvironment(const force::EnvironmentProvider* env) { env_ = env; }
+  bool has(const std::string& sat) const override { return eph_.hasOrbit(sat) && eph_.hasClock(sat); }
+  bool stateGcrs(const std::string& sat, const time::Epoch& t, Eigen::Vector3d& r,
+                 Eigen::Vector3d* v) const override;
+  std::optional<double> clock_s(const std::string& sat, const time::Epoch& t) const override {
+    return eph_.clock(sat, t);
+  }
+  std::string missing(const std::string& sat) const override {
+    return eph_.hasOrbit(sat) ? "clock in the products" : "orbit in the products";
+  }
+
+ private:
+  const obs::PreciseEphemeris& eph_;
+  const force::EnvironmentProvider* env_;
+};
 
 // One satellite's fixed models: attitude law and antenna.
 struct Satellite {
@@ -45,6 +87,8 @@ struct Candidate {
   double codeModel = 0.0, phaseModel = 0.0;  // geometric part + corrections, no estimated terms
   double zhd = 0.0;
   Eigen::Vector3d e = Eigen::Vector3d::Zero();  // unit receiver -> satellite, ITRS
+  Eigen::Vector3d eGcrs = Eigen::Vector3d::Zero();  // the same in GCRS (orbit partials)
+  time::Epoch emission;                          // signal emission (GPST)
   double mw = 0.0, mgN = 0.0, mgE = 0.0;       // partials: ZWD, gradient N, gradient E
   double elevation = 0.0;
   double pCode = 0.0, pPhase = 0.0;            // weights
@@ -105,7 +149,7 @@ class ParameterBins {
 // The fixed inputs of the observation model.
 struct ModelContext {
   const PppOptions& opt;
-  const obs::PreciseEphemeris& eph;
+  const SatelliteSource& source;
   const force::EnvironmentProvider& env;
   const io::Antenna* rcvAnt;        // nullptr: zero receiver PCO/PCV
   Eigen::Vector3d arpOffset;        // ARP - marker, ITRS

@@ -1,0 +1,336 @@
+// michi pod: the network POD of one day (issue 10): orbits, clocks, stations and troposphere
+// from the RINEX files of a station network, products with IGS long names, pod.json.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "app/table.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "pod/network_pod.hpp"
+#include "report/clock_comparison.hpp"
+#include "report/clock_fit.hpp"
+#include "report/orbit_comparison.hpp"
+
+namespace michi::app {
+
+namespace {
+
+struct PodArgs {
+  std::string day, out = "out/pod", json, sats;
+  std::vector<std::string> obs, apriori, atx;
+  std::string stations, blq;
+  std::vector<std::string> refSp3, refClk;
+  double interval = 0, mask = -1;
+  std::string systems;
+};
+
+// RINEX observation files: files as given, folders expanded to the RINEX files in them
+// (".??o", ".??d", ".rnx", ".crx", optionally compressed), sorted.
+std::vector<std::filesystem::path> observationFiles(const std::vector<std::string>& args) {
+  std::vector<std::filesystem::path> out;
+  auto isRinex = [](const std::filesystem::path& p) {
+    std::string n = p.filename().string();
+    for (const char* z : {".gz", ".Z"})
+      if (n.size() > 3 && n.ends_with(z)) n.erase(n.size() - std::string(z).size());
+    if (n.ends_with(".rnx") || n.ends_with(".crx")) return n.find("_MO") != std::string::npos || n.find("_GO") != std::string::npos;
+    return n.size() > 4 && n[n.size() - 4] == '.' && (n.back() == 'o' || n.back() == 'd' || n.back() == 'O' || n.back() == 'D');
+  };
+  for (const auto& a : args) {
+    const std::filesystem::path p(a);
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::filesystem::path> v;
+      for (const auto& e : std::filesystem::directory_iterator(p))
+        if (e.is_regular_file() && isRinex(e.path())) v.push_back(e.path());
+      if (v.empty()) throw Error(fmt::format("{}: no RINEX observation file in the folder", a));
+      std::sort(v.begin(), v.end());
+      out.insert(out.end(), v.begin(), v.end());
+    } else if (std::filesystem::exists(p)) {
+      out.push_back(p);
+    } else {
+      throw Error(fmt::format("{}: no such file or folder", a));
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> v;
+  std::string cur;
+  for (char ch : s + ",") {
+    if (ch == ',') {
+      if (!cur.empty()) v.push_back(cur);
+      cur.clear();
+    } else if (ch != ' ') {
+      cur += ch;
+    }
+  }
+  return v;
+}
+
+nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) {
+  nlohmann::json j;
+  j["day"] = r.day;
+  j["start"] = scales.iso(r.start, time::TimeScale::GPST, 0);
+  j["end"] = scales.iso(r.end, time::TimeScale::GPST, 0);
+  j["observations"] = r.observations;
+  j["parameters"] = r.parameters;
+  j["epoch_parameters"] = r.epochParameters;
+  j["sigma0"] = r.sigma0;
+  j["phase_rms_m"] = r.phaseRms_m;
+  j["code_rms_m"] = r.codeRms_m;
+  j["peak_rss_mb"] = r.peakRss_MB;
+  j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}};
+  j["steps"] = nlohmann::json::array();
+  for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
+  j["iterations"] = nlohmann::json::array();
+  for (const auto& i : r.iterations)
+    j["iterations"].push_back({{"number", i.number},
+                               {"sigma0", i.sigma0},
+                               {"max_orbit_correction_m", i.maxOrbitCorrection_m},
+                               {"max_station_correction_m", i.maxStationCorrection_m},
+                               {"rejected", i.rejected},
+                               {"parameters", i.parameters},
+                               {"observations", i.observations}});
+  j["stations"] = nlohmann::json::array();
+  for (const auto& s : r.stations) {
+    nlohmann::json e;
+    e["station"] = s.station.station;
+    e["used"] = s.used;
+    if (!s.used) {
+      e["reason"] = s.skip;
+      j["stations"].push_back(e);
+      continue;
+    }
+    const auto& p = s.station;
+    e["fiducial"] = s.fiducial;
+    e["receiver_antenna"] = p.receiverAntenna;
+    e["apriori_source"] = p.aprioriSource;
+    e["position_ecef_m"] = {p.position_m.x(), p.position_m.y(), p.position_m.z()};
+    e["difference_to_apriori_m"] = {{"east", p.differenceEnu_m.x()}, {"north", p.differenceEnu_m.y()}, {"up", p.differenceEnu_m.z()}};
+    e["phase_rms_m"] = p.phaseRms_m;
+    e["code_rms_m"] = p.codeRms_m;
+    e["kept_phase"] = p.keptPhase;
+    e["kept_code"] = p.keptCode;
+    e["candidates"] = p.candidates;
+    e["arcs"] = p.arcs;
+    e["epochs"] = p.epochs;
+    e["isb_m"] = p.isb_m;
+    e["ztd_m"] = nlohmann::json::array();
+    for (const auto& z : p.ztd)
+      e["ztd_m"].push_back({{"epoch", scales.iso(z.start, time::TimeScale::GPST, 0)}, {"value", z.value_m}, {"wet", z.wet_m}});
+    e["rejected"] = p.rejected;
+    e["warnings"] = p.warnings;
+    j["stations"].push_back(e);
+  }
+  j["satellites"] = nlohmann::json::array();
+  for (const auto& s : r.satellites) {
+    nlohmann::json e{{"prn", s.prn}, {"block", s.block}, {"used", s.used}};
+    if (!s.used) e["reason"] = s.skip;
+    e["observations"] = s.observations;
+    e["phase_rms_m"] = s.phaseRms_m;
+    e["code_rms_m"] = s.codeRms_m;
+    e["apriori_fit_rms_m"] = s.aprioriFitRms_m;
+    e["x0_correction_m"] = s.x0Correction_m;
+    e["x0_sigma_m"] = s.x0Sigma_m;
+    e["force_parameters"] = s.forceParameters;
+    j["satellites"].push_back(e);
+  }
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+void printSummary(const pod::PodResult& r) {
+  std::size_t used = 0;
+  for (const auto& s : r.stations) used += s.used;
+  std::cout << fmt::format("POD {}: {} stations used ({} left out), {} observations, {} parameters "
+                           "(+{} epoch parameters pre-eliminated), sigma0 {:.3f}\n",
+                           r.day, used, r.stations.size() - used, r.observations, r.parameters,
+                           r.epochParameters, r.sigma0);
+  Table steps({"step", "s"});
+  for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds)});
+  steps.print(std::cout);
+  Table st({"station", "fid", "phase RMS cm", "code RMS m", "phase obs", "dE cm", "dN cm", "dU cm"});
+  for (const auto& s : r.stations) {
+    if (!s.used) {
+      st.add({s.station.station, "", "left out: " + s.skip, "", "", "", "", ""});
+      continue;
+    }
+    const auto& p = s.station;
+    st.add({p.station.substr(0, 4), s.fiducial ? "y" : "", fmt::format("{:.2f}", 100 * p.phaseRms_m),
+            fmt::format("{:.3f}", p.codeRms_m), std::to_string(p.keptPhase),
+            fmt::format("{:.1f}", 100 * p.differenceEnu_m.x()), fmt::format("{:.1f}", 100 * p.differenceEnu_m.y()),
+            fmt::format("{:.1f}", 100 * p.differenceEnu_m.z())});
+  }
+  st.print(std::cout);
+  Table sv({"sat", "block", "phase obs", "phase RMS cm", "x0 correction m"});
+  for (const auto& s : r.satellites)
+    sv.add({s.prn, s.block, s.used ? std::to_string(s.observations) : "left out: " + s.skip,
+            s.used ? fmt::format("{:.2f}", 100 * s.phaseRms_m) : "", s.used ? fmt::format("{:.3f}", s.x0Correction_m) : ""});
+  sv.print(std::cout);
+  std::cout << fmt::format("phase RMS {:.2f} cm, code RMS {:.3f} m; products: {} {}\n", 100 * r.phaseRms_m,
+                           r.codeRms_m, r.sp3File.string(), r.clockFile.string());
+}
+
+// The day's products against a reference (issue 10 acceptance 0/1): orbits in R/A/C after a
+// 7-parameter Helmert transformation, satellite clocks after one offset per epoch and per
+// satellite, and the clock linear fits of the product.
+struct Validation {
+  std::optional<report::OrbitComparison> orbits;
+  std::optional<report::ClockComparison> clocks;
+  std::optional<report::ClockFitReport> clockFit;
+};
+
+Validation validate(const pod::PodResult& r, const PodArgs& a, Context& ctx) {
+  Validation v;
+  const auto& scales = ctx.timeScales();
+  const auto catalogue = attitude::SatelliteCatalogue::fromFile(attitude::SatelliteCatalogue::defaultPath(), scales);
+  const report::ClockSource ours = report::clockSource(r.clocks, r.clockFile.filename().string());
+  report::ClockFitOptions cf = report::ClockFitOptions::fromConfig(ctx.config());
+  v.clockFit = report::computeClockFit({ours}, cf, &catalogue);
+  if (a.refSp3.empty()) return v;
+  std::vector<std::filesystem::path> files(a.refSp3.begin(), a.refSp3.end());
+  const std::vector<io::Sp3Data> ref = report::readOrbitProduct(files, scales);
+  report::OrbitComparisonOptions oc = report::OrbitComparisonOptions::fromConfig(ctx.config());
+  oc.helmert = true;
+  v.orbits = report::compareOrbits({r.orbits}, ref, catalogue, oc);
+  report::ClockSource refClk;
+  if (!a.refClk.empty()) {
+    for (const auto& f : a.refClk) {
+      const auto c = report::clockSource(io::readRinexClock(f, scales), f);
+      if (refClk.satellites.empty()) refClk = c;
+      else report::appendClockSource(refClk, c);
+    }
+  } else {
+    for (const auto& f : ref) {
+      const auto c = report::clockSource(f, "reference SP3");
+      if (refClk.satellites.empty()) refClk = c;
+      else report::appendClockSource(refClk, c);
+    }
+  }
+  v.clocks = report::compareClocks(ours, refClk);
+  return v;
+}
+
+nlohmann::json validationJson(const Validation& v) {
+  nlohmann::json j = nlohmann::json::object();
+  if (v.orbits) {
+    const auto& o = *v.orbits;
+    nlohmann::json sys = nlohmann::json::object();
+    for (const auto& [k, g] : o.perSystem)
+      sys[k] = {{"satellites", g.satellites}, {"median_rms_3d_m", g.medianRms3d_m},
+                {"rms_rac_m", {g.pooled.rms_m.x(), g.pooled.rms_m.y(), g.pooled.rms_m.z()}}};
+    nlohmann::json sats = nlohmann::json::array();
+    for (const auto& s : o.satellites)
+      sats.push_back({{"sat", s.sat}, {"rms_3d_m", s.stats.rms3d_m},
+                      {"rms_rac_m", {s.stats.rms_m.x(), s.stats.rms_m.y(), s.stats.rms_m.z()}},
+                      {"excluded", s.excluded}, {"flag", s.flag}});
+    const auto& h = o.helmert;
+    j["orbits"] = {{"per_system", sys}, {"satellites", sats},
+                   {"helmert", {{"translation_m", {h.translation_m.x(), h.translation_m.y(), h.translation_m.z()}},
+                                {"rotation_mas", {h.rotation_rad.x() * 206264806.2, h.rotation_rad.y() * 206264806.2,
+                                                  h.rotation_rad.z() * 206264806.2}},
+                                {"scale_ppb", h.scale * 1e9}, {"rms_before_m", h.rmsBefore_m}, {"rms_after_m", h.rmsAfter_m}}}};
+  }
+  if (v.clocks) {
+    nlohmann::json sats = nlohmann::json::array();
+    for (const auto& s : v.clocks->satellites)
+      sats.push_back({{"sat", s.sat}, {"rms_ns", s.rms_s * 1e9}, {"epochs", s.epochs}, {"excluded", s.excluded}, {"flag", s.flag}});
+    j["clocks"] = {{"median_rms_ns", v.clocks->medianRms_s * 1e9}, {"epochs", v.clocks->epochs}, {"satellites", sats}};
+  }
+  if (v.clockFit) {
+    nlohmann::json sys = nlohmann::json::object();
+    for (const auto& [k, g] : v.clockFit->systems)
+      sys[std::string(1, k)] = {{"satellites", g.satellites}, {"median_rms_ns", g.medianRms_s * 1e9}};
+    j["clock_fit"] = {{"per_system", sys}};
+  }
+  return j;
+}
+
+void printValidation(const Validation& v) {
+  if (v.orbits) {
+    const auto& h = v.orbits->helmert;
+    for (const auto& [k, g] : v.orbits->perSystem)
+      std::cout << fmt::format("orbits vs reference, {}: {} satellites, median 3D RMS {:.2f} cm, RMS R/A/C {:.2f} / {:.2f} / {:.2f} cm\n",
+                               k, g.satellites, 100 * g.medianRms3d_m, 100 * g.pooled.rms_m.x(),
+                               100 * g.pooled.rms_m.y(), 100 * g.pooled.rms_m.z());
+    std::cout << fmt::format("Helmert: T {:.1f} {:.1f} {:.1f} mm, R {:.3f} {:.3f} {:.3f} mas, D {:.3f} ppb\n",
+                             1e3 * h.translation_m.x(), 1e3 * h.translation_m.y(), 1e3 * h.translation_m.z(),
+                             h.rotation_rad.x() * 206264806.2, h.rotation_rad.y() * 206264806.2,
+                             h.rotation_rad.z() * 206264806.2, h.scale * 1e9);
+  }
+  if (v.clockFit)
+    for (const auto& [k, g] : v.clockFit->systems)
+      std::cout << fmt::format("clock linear fits ({}): {} satellites, median RMS {:.3f} ns\n", k, g.satellites, g.medianRms_s * 1e9);
+  if (v.clocks)
+    std::cout << fmt::format("satellite clocks vs reference (offset per epoch and per satellite removed): median RMS {:.3f} ns over {} epochs\n",
+                             v.clocks->medianRms_s * 1e9, v.clocks->epochs);
+}
+
+}  // namespace
+
+void addPodCommand(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("pod", "Network POD of one day: orbits, clocks, stations, troposphere");
+  auto a = std::make_shared<PodArgs>();
+  cmd->add_option("--day", a->day, "The day, YYYY-DDD (GPST)")->required();
+  cmd->add_option("--obs", a->obs, "RINEX observation files or folders of them (one station per file)")->required();
+  cmd->add_option("--apriori", a->apriori, "A priori orbits: SP3 (a previous day's product, fitted and propagated)")->required();
+  cmd->add_option("--atx", a->atx, "Antenna files (ANTEX/NGS) (default: pod.antennas)");
+  cmd->add_option("--stations", a->stations, "SINEX station coordinates (default: pod.stations; 'none')");
+  cmd->add_option("--blq", a->blq, "Ocean loading BLQ (default: pod.ocean_loading)");
+  cmd->add_option("--sats", a->sats, "Satellites, e.g. G01,G02 (default: every satellite of pod.systems)");
+  cmd->add_option("--interval", a->interval, "Processing interval in s (default: pod.interval_s)");
+  cmd->add_option("--elevation-mask", a->mask, "Elevation mask in degrees (default: pod.elevation_mask_deg)");
+  cmd->add_option("--systems", a->systems, "Systems, e.g. G or GJ (default: pod.systems)");
+  cmd->add_option("--reference-sp3", a->refSp3, "Reference orbits (SP3) to compare the products with (Helmert + R/A/C)");
+  cmd->add_option("--reference-clk", a->refClk, "Reference clocks (RINEX clock; default: the reference SP3 clocks)");
+  cmd->add_option("--out", a->out, "Output folder (products in OUT/products, pod.json in OUT)");
+  cmd->add_option("--json", a->json, "Also write the result JSON here ('-': stdout; default OUT/pod.json)");
+  cmd->callback([&ctx, a] {
+    pod::PodOptions opt = pod::PodOptions::fromConfig(ctx.config());
+    if (a->interval > 0) opt.station.interval_s = a->interval;
+    if (a->mask >= 0) opt.station.elevationMask_deg = a->mask;
+    if (!a->systems.empty()) opt.station.systems = a->systems;
+    const Config podCfg = ctx.config().section("pod");
+    auto dataPath = [&ctx](const std::string& p) -> std::filesystem::path {
+      if (p.empty() || p == "none") return {};
+      const std::filesystem::path f(p);
+      return f.is_absolute() ? f : ctx.dataDir() / f;
+    };
+    pod::PodInputs in;
+    in.day = a->day;
+    in.observations = observationFiles(a->obs);
+    for (const auto& f : a->apriori) in.apriori.push_back(f);
+    if (!a->atx.empty())
+      for (const auto& f : a->atx) in.antennas.push_back(f);
+    else
+      for (const auto& f : podCfg.getStrings("antennas")) in.antennas.push_back(dataPath(f));
+    in.sinex = a->stations.empty() ? dataPath(podCfg.getString("stations"))
+                                   : (a->stations == "none" ? std::filesystem::path{} : std::filesystem::path(a->stations));
+    in.blq = a->blq.empty() ? dataPath(podCfg.getString("ocean_loading")) : std::filesystem::path(a->blq);
+    in.satellites = splitList(a->sats);
+    in.out = a->out;
+    const auto& scales = ctx.timeScales();
+    int year = 0, doy = 0;
+    if (std::sscanf(a->day.c_str(), "%d-%d", &year, &doy) != 2) throw Error("--day: expected YYYY-DDD");
+    const time::Epoch t0 = scales.fromYearDoy(year, doy, 0.0, time::TimeScale::GPST);
+    // The environment spans the a priori day before, the arc and a margin.
+    const auto env = ctx.environment(t0 - 2.0 * 86400.0, t0 + 2.0 * 86400.0);
+    const pod::PodResult r = pod::runPod(in, opt, ctx.config(), ctx.dataDir(), *env,
+                                         [](const std::string& line) { std::cerr << (line + "\n"); });
+    const Validation val = validate(r, *a, ctx);
+    nlohmann::json j = podJson(r, scales);
+    j["validation"] = validationJson(val);
+    const std::string jsonPath = a->json.empty() ? (std::filesystem::path(a->out) / "pod.json").string() : a->json;
+    if (jsonPath != "-" && jsonPath != (std::filesystem::path(a->out) / "pod.json").string())
+      writeFileAtomically(std::filesystem::path(a->out) / "pod.json", j.dump(2) + "\n");
+    emitReport(jsonPath, [&] { return j; }, [&] {
+      printSummary(r);
+      printValidation(val);
+    });
+  });
+}
+
+}  // namespace michi::app

@@ -1,0 +1,80 @@
+#pragma once
+// The normal equations of the network POD: one parametrization per parameter family with the
+// same hooks (register, design, constraints, update; architecture G4), the epoch-wise receiver
+// and satellite clocks pre-eliminated (estim/sparse_normal_equations, model-reference 5.7) with
+// a clock datum per connected part of each epoch, and the solution applied to the state. Not a
+// public API.
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "estim/parameters.hpp"
+#include "estim/sparse_normal_equations.hpp"
+#include "pod/network_orbits.hpp"
+#include "pod/network_pod.hpp"
+#include "pod/ppp_station.hpp"
+
+namespace michi::pod::detail {
+
+// One station of the network and its state.
+struct NetworkStation {
+  std::unique_ptr<PreparedStation> prepared;
+  PppResult report;                 // statistics, position, ZTD, warnings (PPP's layout)
+  std::vector<std::size_t> grid;    // local epoch -> network epoch
+  bool fiducial = false;            // a priori from the SINEX: in the datum
+  std::string name() const { return report.station.substr(0, 4); }
+};
+
+// One observation as the parametrizations see it.
+struct ObservationRef {
+  const NetworkStation& station;
+  const Satellite& sat;
+  const Candidate& c;
+  bool phase;
+};
+
+class Parametrization {
+ public:
+  virtual ~Parametrization() = default;
+  virtual const char* name() const = 0;
+  // Adds the family's parameters that the used observations touch.
+  virtual void registerParameters(estim::ParameterSet& ps) = 0;
+  // Appends the partials of one observation (global index, coefficient).
+  virtual void design(const ObservationRef& o, std::vector<int>& gi, std::vector<double>& gv) const = 0;
+  // A priori constraints and datum conditions.
+  virtual void constrain(estim::SparseNormalEquations& ne) const { (void)ne; }
+  // Applies the corrections; returns the largest position-like correction (m), 0 if none.
+  virtual double update(const Eigen::VectorXd& dx) = 0;
+  // Parameters whose formal sigma the family reports, and the hook that takes them
+  // (sigma[i]: sqrt of the covariance diagonal, NaN where not computed).
+  virtual std::vector<std::size_t> sigmaIndices() const { return {}; }
+  virtual void storeSigmas(const Eigen::VectorXd& sigma) { (void)sigma; }
+};
+
+struct NetworkSolveStats {
+  double sigma0 = 0.0;
+  std::size_t observations = 0, parameters = 0, epochParameters = 0;
+  double maxOrbit_m = 0.0, maxStation_m = 0.0;
+};
+
+class NetworkNormals {
+ public:
+  NetworkNormals(const PodOptions& options, std::vector<NetworkStation>& stations,
+                 NetworkOrbits& orbits);
+  ~NetworkNormals();
+  // Builds and solves the normal equations at the current linearisation and applies the
+  // corrections to the stations and orbits.
+  // withSigmas: also the formal sigmas of the families' reported parameters.
+  NetworkSolveStats solveOnce(bool withSigmas = false);
+
+ private:
+  void addEpochs(estim::SparseNormalEquations& ne, std::vector<std::vector<int>>& clockOf);
+  const PodOptions& options_;
+  std::vector<NetworkStation>& stations_;
+  NetworkOrbits& orbits_;
+  std::vector<std::unique_ptr<Parametrization>> families_;
+};
+
+}  // namespace michi::pod::detail

@@ -1,0 +1,536 @@
+#include "pod/network_pod.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "attitude/satellite_catalogue.hpp"
+#include "core/error.hpp"
+#include "frames/earth_rotation.hpp"
+#include "io/antex.hpp"
+#include "io/ngs_antenna.hpp"
+#include "io/blq.hpp"
+#include "io/sinex.hpp"
+#include "obs/gnss_signals.hpp"
+#include "pod/network_normals.hpp"
+#include "pod/network_orbits.hpp"
+#include "pod/ppp_solve.hpp"
+#include "pod/ppp_station.hpp"
+#include "pod/precise_orbit.hpp"
+
+namespace michi::pod {
+
+namespace {
+
+using detail::NetworkStation;
+using Clock = std::chrono::steady_clock;
+constexpr double kC = obs::kSpeedOfLight;
+
+double peakRssMb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+
+// Runs f over [0, n) on `threads` threads (atomic work index).
+template <class F>
+void parallelFor(std::size_t n, int threads, F&& f) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) f(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
+// One named step: its wall time and counts into the result, logged.
+class StepTimer {
+ public:
+  StepTimer(PodResult& r, std::string name, const PodProgress& progress)
+      : r_(r), progress_(progress), t0_(Clock::now()) {
+    r_.steps.push_back({std::move(name), 0.0, {}});
+    say(fmt::format("step {}: {}", r_.steps.size(), r_.steps.back().name));
+  }
+  ~StepTimer() {
+    PodStep& s = r_.steps.back();
+    s.seconds = std::chrono::duration<double>(Clock::now() - t0_).count();
+    std::string counts;
+    for (const auto& [k, v] : s.counts) counts += fmt::format(", {} {}", k, v);
+    say(fmt::format("  {} done in {:.1f} s{}", s.name, s.seconds, counts));
+  }
+  void count(const std::string& k, double v) { r_.steps.back().counts[k] = v; }
+  void say(const std::string& line) const {
+    spdlog::info("pod: {}", line);
+    if (progress_) progress_(line);
+  }
+
+ private:
+  PodResult& r_;
+  const PodProgress& progress_;
+  Clock::time_point t0_;
+};
+
+// "2016-044" -> (year, doy).
+std::pair<int, int> parseDay(const std::string& day) {
+  int y = 0, d = 0;
+  if (std::sscanf(day.c_str(), "%d-%d", &y, &d) != 2 || y < 1980 || d < 1 || d > 366)
+    throw Error(fmt::format("--day '{}': expected YYYY-DDD", day));
+  return {y, d};
+}
+
+// The 4-character station of a RINEX file name ("badg0440.16d.Z", "ESBC00DNK_R_...").
+std::string stationOfFile(const std::filesystem::path& p) {
+  std::string n = p.filename().string().substr(0, 4);
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::toupper(c); });
+  return n;
+}
+
+// One file per station: the largest of several (a full day before a cut-down window); the
+// others are reported.
+std::vector<std::filesystem::path> onePerStation(const std::vector<std::filesystem::path>& files,
+                                                 std::vector<std::string>& warnings) {
+  std::map<std::string, std::vector<std::filesystem::path>> by;
+  for (const auto& f : files) by[stationOfFile(f)].push_back(f);
+  std::vector<std::filesystem::path> out;
+  for (auto& [sta, fs] : by) {
+    std::sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) {
+      std::error_code ea, eb;
+      return std::filesystem::file_size(a, ea) > std::filesystem::file_size(b, eb);
+    });
+    out.push_back(fs.front());
+    for (std::size_t i = 1; i < fs.size(); ++i)
+      warnings.push_back(fmt::format("{}: {} left out, {} is the larger file of the station", sta,
+                                     fs[i].string(), fs.front().filename().string()));
+  }
+  return out;
+}
+
+struct Tables {
+  io::AntennaCatalogue antennas;
+  std::optional<attitude::SatelliteCatalogue> catalogue;
+  std::optional<io::SinexData> sinex;
+  std::optional<std::map<std::string, io::OceanLoadingCoefficients>> blq;
+};
+
+// The a priori orbits and clocks: the dynamic model fitted to the a priori SP3 positions and
+// propagated over the arc (2 threads), clocks from the SP3 clock records.
+void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& config,
+                   const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
+                   NetworkOrbits& orbits, PodResult& res, StepTimer& step) {
+  const auto& scales = env.timeScales();
+  std::vector<io::Sp3Data> files;
+  for (const auto& f : in.apriori) files.push_back(io::readSp3(f, scales, io::Sp3Mode::Lenient));
+  std::vector<const io::Sp3Data*> ptr;
+  for (const auto& f : files) ptr.push_back(&f);
+  std::sort(ptr.begin(), ptr.end(), [](auto* a, auto* b) { return a->header.firstEpoch < b->header.firstEpoch; });
+  const time::Epoch first = ptr.front()->epochs.front().time, last = ptr.back()->epochs.back().time;
+  const PreciseOrbits samples = preciseOrbitsInGcrs(ptr, env, first, last);
+  std::map<std::string, ClockSamples> clocks;
+  for (const auto* f : ptr)
+    for (const auto& e : f->epochs)
+      for (const auto& r : e.records)
+        if (r.clock_s && !r.clockEvent) {
+          auto& c = clocks[r.sat];
+          if (!c.t.empty() && !(c.t.back() < e.time)) continue;  // midnight epoch in both files
+          c.t.push_back(e.time);
+          c.clock_s.push_back(*r.clock_s);
+        }
+  std::vector<std::string> sats;
+  for (const auto& [prn, s] : samples.samples) {
+    const bool wanted = in.satellites.empty()
+                            ? opt.station.systems.find(prn[0]) != std::string::npos
+                            : std::find(in.satellites.begin(), in.satellites.end(), prn) != in.satellites.end();
+    if (wanted) sats.push_back(prn);
+  }
+  const DynamicsFactory factory(DynamicsOptions::fromConfig(config, dataDir), dataDir, env);
+  const std::vector<ParameterSigma> sigmas = parseParameterSigmas(opt.parameterSigmas);
+  OrbitFitOptions fit;
+  fit.sigma_m = config.section("fit").getDouble("sigma_m");
+  fit.propagation.rtol = config.section("fit").getDouble("rtol");
+  std::mutex m;
+  std::atomic<int> done{0};
+  parallelFor(sats.size(), opt.threads, [&](std::size_t i) {
+    const std::string& prn = sats[i];
+    const std::string srp = prn[0] == 'J' ? opt.srpQzss : opt.srpGps;
+    const auto& smp = samples.samples.at(prn);
+    try {
+      SatelliteDynamics ad = factory.make(prn, smp.front().epoch, orbits.arcEnd() + 600.0, srp);
+      SatelliteDynamics bd = factory.make(prn, orbits.arcStart() - 600.0, orbits.arcEnd() + 600.0, srp);
+      NetworkOrbits one(orbits.grid(), env, fit.propagation);
+      one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas);
+      std::lock_guard<std::mutex> lock(m);
+      orbits.satellites()[prn] = std::move(one.satellites().at(prn));
+    } catch (const Error& e) {
+      std::lock_guard<std::mutex> lock(m);
+      res.warnings.push_back(fmt::format("{}: no dynamic model ({}): left out", prn, e.what()));
+    }
+    step.say(fmt::format("  a priori orbit {} ({}/{})", prn, ++done, sats.size()));
+  });
+  std::size_t used = 0;
+  for (const auto& [prn, s] : orbits.satellites()) {
+    if (s.skip.empty()) ++used;
+    else res.warnings.push_back(prn + ": " + s.skip);
+  }
+  step.count("satellites", static_cast<double>(used));
+  step.count("left out", static_cast<double>(orbits.satellites().size() - used));
+}
+
+// Reads and preprocesses every station (2 threads); stations that cannot be used are reported
+// and left out.
+std::vector<NetworkStation> prepareStations(const std::vector<std::filesystem::path>& files,
+                                            const PodOptions& opt, const Tables& tables,
+                                            const PodInputs& in, const NetworkOrbits& orbits,
+                                            const force::EnvironmentProvider& env, PodResult& res,
+                                            StepTimer& step) {
+  const detail::StationTables st{tables.antennas, *tables.catalogue,
+                                 tables.sinex ? &*tables.sinex : nullptr, in.sinex.string(),
+                                 tables.blq ? &*tables.blq : nullptr, in.blq.string()};
+  std::vector<NetworkStation> all(files.size());
+  std::vector<std::string> errors(files.size());
+  const PppProgress quiet;
+  std::atomic<int> done{0};
+  parallelFor(files.size(), opt.threads, [&](std::size_t i) {
+    NetworkStation& ns = all[i];
+    const detail::Reporter rep{quiet, ns.report};
+    try {
+      ns.prepared = std::make_unique<detail::PreparedStation>(
+          detail::readStation(files[i], opt.station, env.timeScales(), orbits, st, rep));
+      detail::setGeometry(env, opt.station, *ns.prepared);
+      ns.fiducial = ns.report.aprioriSource == "sinex";
+      for (const auto& e : ns.prepared->epochs) {
+        const auto k = orbits.grid().index(e.t);
+        if (!k) throw Error(fmt::format("epoch off the {} s grid of the arc", orbits.grid().interval_s));
+        ns.grid.push_back(*k);
+      }
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+      ns.prepared.reset();
+    }
+    step.say(fmt::format("  station {} ({}/{}){}", stationOfFile(files[i]), ++done, files.size(),
+                         errors[i].empty() ? "" : ": left out: " + errors[i]));
+  });
+  std::vector<NetworkStation> out;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!all[i].prepared) {
+      PodStationResult r;
+      r.station.station = stationOfFile(files[i]);
+      r.skip = fmt::format("{}: {}", files[i].filename().string(), errors[i]);
+      res.stations.push_back(r);
+      res.warnings.push_back(fmt::format("station {} left out: {}", r.station.station, r.skip));
+      continue;
+    }
+    out.push_back(std::move(all[i]));
+  }
+  step.count("stations", static_cast<double>(out.size()));
+  step.count("left out", static_cast<double>(files.size() - out.size()));
+  return out;
+}
+
+// The observation model of every station at the current orbits and clocks (2 threads).
+void modelStations(const PodOptions& opt, const NetworkOrbits& orbits,
+                   const force::EnvironmentProvider& env, std::vector<NetworkStation>& stations) {
+  parallelFor(stations.size(), opt.threads, [&](std::size_t i) {
+    detail::PreparedStation& p = *stations[i].prepared;
+    const detail::ModelContext ctx = detail::modelContext(opt.station, orbits, env, p);
+    detail::modelAll(ctx, detail::ModelData{p.epochs, p.sats, p.cand, p.state}, stations[i].report);
+  });
+}
+
+// Gauss-Newton iterations until the corrections are below convergence_m, then screening rounds
+// (PPP's per-station rule on the converged linearisation) until none is rejected.
+void iterate(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
+             std::vector<NetworkStation>& stations, PodResult& res, StepTimer& step) {
+  detail::NetworkNormals normals(opt, stations, orbits);
+  bool converged = false;
+  int rounds = 0;
+  for (int it = 1; it <= opt.maxIterations + opt.station.maxScreeningRounds; ++it) {
+    orbits.propagate(opt.threads);
+    modelStations(opt, orbits, env, stations);
+    PodIteration rec;
+    rec.number = it;
+    if (converged) {
+      for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
+      if (rec.rejected == 0) break;
+      ++rounds;
+    }
+    const detail::NetworkSolveStats st = normals.solveOnce(converged);
+    rec.sigma0 = st.sigma0;
+    rec.maxOrbitCorrection_m = st.maxOrbit_m;
+    rec.maxStationCorrection_m = st.maxStation_m;
+    rec.parameters = st.parameters;
+    rec.observations = st.observations;
+    res.iterations.push_back(rec);
+    res.sigma0 = st.sigma0;
+    res.observations = st.observations;
+    res.parameters = st.parameters;
+    res.epochParameters = st.epochParameters;
+    step.say(fmt::format("  iteration {}: sigma0 {:.3f}, orbit correction {:.4f} m, station {:.4f} m{}",
+                         it, st.sigma0, st.maxOrbit_m, st.maxStation_m,
+                         rec.rejected ? fmt::format(", {} rejected", rec.rejected) : ""));
+    if (!converged && (std::max(st.maxOrbit_m, st.maxStation_m) < opt.convergence_m ||
+                       it >= opt.maxIterations))
+      converged = true;
+  }
+  // The final linearisation (corrections applied) for the residuals and products.
+  orbits.propagate(opt.threads);
+  modelStations(opt, orbits, env, stations);
+  step.count("iterations", static_cast<double>(res.iterations.size()));
+  step.count("screening rounds", rounds);
+  step.count("observations", static_cast<double>(res.observations));
+  step.count("parameters", static_cast<double>(res.parameters));
+}
+
+// Per-station and per-satellite statistics of the final residuals.
+void statistics(const PodOptions& opt, const NetworkOrbits& orbits,
+                std::vector<NetworkStation>& stations, PodResult& res) {
+  std::map<std::string, std::array<double, 4>> bySat;  // sum p2, n p, sum c2, n c
+  double p2 = 0, c2 = 0;
+  std::size_t np = 0, nc = 0;
+  for (auto& s : stations) {
+    detail::PreparedStation& p = *s.prepared;
+    PppResult& r = s.report;
+    detail::stationStatistics(opt.station, p.sats, p.cand, p.epochs, r);
+    r.position_m = p.state.position;
+    r.geodetic = frames::ecefToGeodetic(p.state.position);
+    r.differenceEnu_m = frames::ecefToEnu(r.geodetic, p.state.position - p.apriori);
+    r.isb_m = p.state.isb_m;
+    r.ztd.clear();
+    for (std::size_t b = 0; b < p.state.zwd_m.size(); ++b) {
+      PppZtd z;
+      z.start = z.end = p.epochs.front().t + static_cast<double>(b) * opt.station.ztdInterval_s;
+      z.wet_m = p.state.zwd_m[b];
+      z.value_m = p.zhd + z.wet_m;
+      r.ztd.push_back(z);
+    }
+    for (const auto& c : p.cand) {
+      if (!c.modelled) continue;
+      auto& a = bySat[p.sats[c.sat].prn];
+      if (c.phaseUsed) { a[0] += c.lPhase * c.lPhase; a[1] += 1; p2 += c.lPhase * c.lPhase; ++np; }
+      if (c.codeUsed) { a[2] += c.lCode * c.lCode; a[3] += 1; c2 += c.lCode * c.lCode; ++nc; }
+    }
+    PodStationResult out;
+    out.used = true;
+    out.fiducial = s.fiducial;
+    out.station = r;
+    out.station.residuals.clear();
+    res.stations.push_back(std::move(out));
+  }
+  res.phaseRms_m = np ? std::sqrt(p2 / static_cast<double>(np)) : 0.0;
+  res.codeRms_m = nc ? std::sqrt(c2 / static_cast<double>(nc)) : 0.0;
+  for (const auto& [prn, s] : orbits.satellites()) {
+    PodSatelliteResult r;
+    r.prn = prn;
+    r.block = s.dynamics.info.block;
+    r.skip = s.skip;
+    r.aprioriFitRms_m = s.aprioriFit.rms3d_m;
+    if (const auto it = bySat.find(prn); it != bySat.end() && s.skip.empty()) {
+      const auto& a = it->second;
+      r.used = a[1] > 0;
+      r.observations = static_cast<std::size_t>(a[1]);
+      r.phaseRms_m = a[1] > 0 ? std::sqrt(a[0] / a[1]) : 0.0;
+      r.codeRms_m = a[3] > 0 ? std::sqrt(a[2] / a[3]) : 0.0;
+      if (!s.aprioriFit.trajectory.segments().empty())
+        r.x0Sigma_m = s.x0Sigma.head<3>().norm();
+      r.x0Correction_m = (s.x0.position - s.aprioriFit.trajectory.at(s.x0.epoch, false).position).norm();
+      for (std::size_t j = 0; j < s.estimated.size(); ++j) {
+        const auto& fp = s.dynamics.forces.parameter(static_cast<Eigen::Index>(s.estimated[j]));
+        r.forceParameters[fp.name] = fp.value;
+      }
+    } else if (r.skip.empty()) {
+      r.skip = "no observation";
+    }
+    res.satellites.push_back(r);
+  }
+}
+
+// The IGS long product name: CCCVPPPTTT_YYYYDDDHHMM_01D_SMP_CNT.FMT (IGS guidelines).
+std::string productName(const PodOptions& o, int year, int doy, const std::string& smp,
+                        const std::string& content, const std::string& fmt) {
+  return fmt::format("{}0{}{}_{:04d}{:03d}0000_01D_{}_{}.{}", o.centre, o.project, o.solution,
+                     year, doy, smp, content, fmt);
+}
+
+// The orbit product: ITRF positions and velocities of the used satellites at the network epochs
+// of the day, with the estimated clocks (SP3-d; 999999.999999 where not estimated).
+io::Sp3Data orbitProduct(const PodOptions& opt, const NetworkOrbits& orbits,
+                         const force::EnvironmentProvider& env, const PodResult& res) {
+  io::Sp3Data out;
+  auto& h = out.header;
+  h.version = 'd';
+  h.hasVelocities = true;
+  h.firstEpoch = orbits.arcStart();
+  h.interval_s = orbits.grid().interval_s;
+  h.dataUsed = "u+U";
+  h.coordinateSystem = "IGS20";
+  h.orbitType = "FIT";
+  h.agency = opt.centre;
+  h.comments = {fmt::format("michi pod: network POD of {} stations, undifferenced IF code+phase",
+                            res.stations.size())};
+  std::vector<const NetworkSatellite*> used;
+  for (const auto& s : res.satellites)
+    if (s.used) used.push_back(&orbits.satellites().at(s.prn));
+  for (const auto* s : used) h.satellites.push_back({s->prn, 0});
+  h.fileType = "M";
+  for (std::size_t k = 0; k < orbits.grid().count; ++k) {
+    const time::Epoch t = orbits.grid().at(k);
+    io::Sp3Epoch ep;
+    ep.time = t;
+    const frames::EarthRotation rot(t, env.at(t).eop);
+    for (const auto* s : used) {
+      const orbit::State st = s->trajectory.at(t, false);
+      const frames::PositionVelocity pv = rot.toItrs(st.position, st.velocity);
+      io::Sp3Record rec;
+      rec.sat = s->prn;
+      rec.position_m = std::array<double, 3>{pv.position.x(), pv.position.y(), pv.position.z()};
+      rec.velocity_mps = std::array<double, 3>{pv.velocity.x(), pv.velocity.y(), pv.velocity.z()};
+      if (s->clockEstimated[k]) rec.clock_s = s->clock_m[k] / kC;
+      ep.records.push_back(rec);
+    }
+    out.epochs.push_back(std::move(ep));
+  }
+  h.numberOfEpochs = static_cast<int>(out.epochs.size());
+  return out;
+}
+
+// The clock product (RINEX clock 3.04): AS records of the satellites and AR records of the
+// stations at the network epochs where they were estimated.
+io::RinexClockData clockProduct(const PodOptions& opt, const NetworkOrbits& orbits,
+                                const std::vector<NetworkStation>& stations) {
+  io::RinexClockData c;
+  auto& h = c.header;
+  h.version = 3.04;
+  h.system = 'M';
+  h.program = "michi pod";
+  h.runBy = opt.centre;
+  h.analysisCentre = opt.centre;
+  h.analysisCentreName = "michi network POD";
+  h.dataTypes = {"AR", "AS"};
+  h.trf = "IGS20";
+  h.comments = {"satellite clocks: zero mean of the a priori per connected network part"};
+  for (const auto& [prn, s] : orbits.satellites()) {
+    if (!s.skip.empty()) continue;
+    for (std::size_t k = 0; k < orbits.grid().count; ++k)
+      if (s.clockEstimated[k]) c.satellites[prn].push_back({orbits.grid().at(k), s.clock_m[k] / kC, std::nullopt, std::nullopt, 0});
+  }
+  for (const auto& s : stations) {
+    const auto& p = *s.prepared;
+    io::RinexClockStation rs;
+    rs.name = s.name();
+    rs.position_m = std::array<double, 3>{p.state.position.x(), p.state.position.y(), p.state.position.z()};
+    h.stations.push_back(rs);
+    auto& v = c.stations[s.name()];
+    for (std::size_t e = 0; e < p.epochs.size(); ++e)
+      if (p.state.clockSet[e]) v.push_back({p.epochs[e].t, p.state.clock_m[e] / kC, std::nullopt, std::nullopt, 0});
+  }
+  return c;
+}
+
+}  // namespace
+
+PodOptions PodOptions::fromConfig(const Config& root) {
+  PodOptions o;
+  o.station = PppOptions::fromConfig(root);
+  const Config p = root.section("pod");
+  o.station.interval_s = p.getDouble("interval_s");
+  o.station.elevationMask_deg = p.getDouble("elevation_mask_deg");
+  o.station.codeSigma_m = p.getDouble("code_sigma_m");
+  o.station.phaseSigma_m = p.getDouble("phase_sigma_m");
+  o.station.systems = p.getString("systems");
+  o.station.maxScreeningRounds = static_cast<int>(p.getInt("max_screening_rounds"));
+  o.arc_h = p.getDouble("arc_h");
+  o.srpGps = p.getString("srp_gps");
+  o.srpQzss = p.getString("srp_qzss");
+  o.parameterSigmas = p.getStrings("parameter_sigmas");
+  o.datum = p.getChoice("datum", {"minimum", "fiducial"});
+  o.datumSigma_m = p.getDouble("datum_sigma_m");
+  o.looseSigma_m = p.getDouble("loose_sigma_m");
+  o.convergence_m = p.getDouble("convergence_m");
+  o.maxIterations = static_cast<int>(p.getInt("max_iterations"));
+  o.threads = static_cast<int>(p.getInt("threads"));
+  o.centre = p.getString("centre");
+  o.project = p.getString("project");
+  o.solution = p.getString("solution");
+  if (o.centre.size() != 3 || o.project.size() != 3 || o.solution.size() != 3)
+    throw Error("pod.centre, pod.project and pod.solution must have 3 characters each (IGS long names)");
+  return o;
+}
+
+PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& config,
+                 const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
+                 const PodProgress& progress) {
+  PodResult res;
+  res.day = in.day;
+  const auto [year, doy] = parseDay(in.day);
+  const auto& scales = env.timeScales();
+  EpochGrid grid;
+  grid.t0 = scales.fromYearDoy(year, doy, 0.0, time::TimeScale::GPST);
+  grid.interval_s = opt.station.interval_s;
+  grid.count = static_cast<std::size_t>(std::llround(opt.arc_h * 3600.0 / grid.interval_s));
+  res.start = grid.t0;
+  res.end = grid.at(grid.count - 1);
+  if (opt.arc_h != 24.0) throw Error("pod.arc_h: only 24 h arcs are implemented so far");
+  PodOptions o = opt;
+  o.station.from = grid.t0;
+  o.station.to = grid.t0 + opt.arc_h * 3600.0;
+  orbit::PropagationOptions prop;
+  prop.rtol = config.section("fit").getDouble("rtol");
+  NetworkOrbits orbits(grid, env, prop);
+  Tables tables;
+  std::vector<std::filesystem::path> files;
+  {
+    StepTimer step(res, "inputs", progress);
+    if (in.observations.empty()) throw Error("pod: no observation files");
+    if (in.apriori.empty()) throw Error("pod: no a priori orbits (--apriori SP3...)");
+    files = onePerStation(in.observations, res.warnings);
+    for (const auto& f : in.antennas) tables.antennas.add(io::readAntennaFile(f));
+    tables.catalogue = attitude::SatelliteCatalogue::fromFile(attitude::SatelliteCatalogue::defaultPath(), scales);
+    if (!in.sinex.empty()) tables.sinex = io::readSinex(in.sinex);
+    if (!in.blq.empty()) tables.blq = io::readBlq(in.blq);
+    step.count("observation files", static_cast<double>(files.size()));
+    step.count("antennas", static_cast<double>(tables.antennas.size()));
+  }
+  {
+    StepTimer step(res, "a priori orbits", progress);
+    aprioriOrbits(in, o, config, dataDir, env, orbits, res, step);
+  }
+  std::vector<NetworkStation> stations;
+  {
+    StepTimer step(res, "preprocessing", progress);
+    stations = prepareStations(files, o, tables, in, orbits, env, res, step);
+    if (stations.empty()) throw Error("pod: no usable station");
+  }
+  {
+    StepTimer step(res, "iterations", progress);
+    iterate(o, orbits, env, stations, res, step);
+  }
+  {
+    StepTimer step(res, "products", progress);
+    statistics(o, orbits, stations, res);
+    res.orbits = orbitProduct(o, orbits, env, res);
+    res.clocks = clockProduct(o, orbits, stations);
+    const std::filesystem::path dir = in.out / "products";
+    std::filesystem::create_directories(dir);
+    res.sp3File = dir / productName(o, year, doy, fmt::format("{:02d}M", static_cast<int>(grid.interval_s / 60)), "ORB", "SP3");
+    res.clockFile = dir / productName(o, year, doy, fmt::format("{:02d}M", static_cast<int>(grid.interval_s / 60)), "CLK", "CLK");
+    io::writeSp3(res.sp3File, res.orbits, scales);
+    io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
+    step.count("satellites", static_cast<double>(res.orbits.header.satellites.size()));
+  }
+  res.peakRss_MB = peakRssMb();
+  for (const auto& w : res.warnings) spdlog::warn("pod: {}", w);
+  return res;
+}
+
+}  // namespace michi::pod

@@ -1,0 +1,123 @@
+#pragma once
+// The network POD (`michi pod`): orbits and clocks of GPS (+QZSS) satellites, station
+// coordinates and troposphere from the undifferenced ionosphere-free code and phase of a
+// station network over one arc (paper Table 5), as MADOCA does for an analysis centre.
+//
+// A run is a list of named steps on one state (GROOPS' processing steps, architecture G3):
+//   inputs -> a priori orbits -> preprocessing (per station, in parallel) -> iterations
+//   (propagation, observation model, normal equations, solution, screening) -> products.
+// Each step is logged with its wall time and counts (PodResult::steps).
+//
+// Parameters (one family per parametrization, architecture G4; pod/network_normals.hpp):
+//  - per satellite: initial state (6) at the middle of the arc, the estimated force-model
+//    parameters (ECOM/ECOM2, empirical accelerations; constraints pod.parameter_sigmas);
+//  - per station: coordinates (datum: minimum constraints NNT+NNR on the stations with SINEX
+//    coordinates, or those stations fixed tightly; the others loose), ZWD piecewise linear,
+//    N/E gradients, GPS-QZSS code ISB, a float IF ambiguity per arc;
+//  - per epoch, pre-eliminated (model-reference 5.7): receiver clocks and satellite clocks, with
+//    a clock datum per connected part of the network (zero mean of the satellite clock
+//    corrections, i.e. the mean of the a priori clocks is kept).
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "force/environment.hpp"
+#include "io/sp3.hpp"
+#include "io/rinex_clock.hpp"
+#include "pod/dynamics.hpp"
+#include "pod/ppp.hpp"
+
+namespace michi::pod {
+
+struct PodOptions {
+  PppOptions station;             // interval, mask, sigmas, troposphere, screening, systems
+  double arc_h = 24.0;            // arc length (24; 30 needs the neighbour days' RINEX)
+  std::string srpGps = "ecom2", srpQzss = "ecom2";
+  std::vector<std::string> parameterSigmas;  // "PATTERN=SIGMA" (pod/parameter_selection.hpp)
+  std::string datum = "minimum";  // "minimum" (NNT+NNR) or "fiducial"
+  double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
+  double looseSigma_m = 10.0;     // other coordinates
+  double convergence_m = 0.002;   // largest orbit / station correction that ends the iterations
+  int maxIterations = 6;
+  int threads = 2;
+  std::string centre = "MIC";     // 3-character analysis centre of the IGS long names
+  std::string project = "OPS";    // 3 characters: OPS, MGX, ...
+  std::string solution = "FIN";   // FIN, RAP, ...
+  // From the "pod" section (and "ppp" defaults for the station model).
+  static PodOptions fromConfig(const Config& root);
+};
+
+struct PodInputs {
+  std::string day;                                   // "2016-044"
+  std::vector<std::filesystem::path> observations;   // RINEX files (any mix of stations)
+  std::vector<std::filesystem::path> apriori;        // SP3 (a previous day's product or a
+                                                     // perturbed truth)
+  std::vector<std::filesystem::path> antennas;       // ANTEX / NGS, searched in order
+  std::filesystem::path sinex;                       // station coordinates (optional)
+  std::filesystem::path blq;                         // ocean loading (optional)
+  std::vector<std::string> satellites;               // empty: every GPS (+QZSS) satellite
+  std::filesystem::path out;                         // products go to out/products
+};
+
+struct PodStep {
+  std::string name;
+  double seconds = 0.0;
+  std::map<std::string, double> counts;
+};
+
+struct PodSatelliteResult {
+  std::string prn, block;
+  bool used = false;
+  std::string skip;
+  std::size_t observations = 0;      // phase observations used
+  double phaseRms_m = 0.0, codeRms_m = 0.0;
+  double aprioriFitRms_m = 0.0;      // fit of the a priori orbit to its source
+  double x0Correction_m = 0.0;       // |estimated - a priori| initial position
+  double x0Sigma_m = 0.0;            // formal 3D sigma of the initial position (sigma0 scaled)
+  std::map<std::string, double> forceParameters;  // estimated values
+};
+
+struct PodStationResult {
+  PppResult station;                 // per-station statistics, position, ZTD, warnings
+  bool used = false;
+  bool fiducial = false;
+  std::string skip;
+};
+
+struct PodIteration {
+  int number = 0;
+  double sigma0 = 0.0;
+  double maxOrbitCorrection_m = 0.0, maxStationCorrection_m = 0.0;
+  std::size_t rejected = 0;          // screening rejections of this round
+  std::size_t parameters = 0, observations = 0;
+};
+
+struct PodResult {
+  std::string day;
+  time::Epoch start, end;
+  std::vector<PodStep> steps;
+  std::vector<PodIteration> iterations;
+  std::vector<PodStationResult> stations;
+  std::vector<PodSatelliteResult> satellites;
+  std::vector<std::string> warnings;
+  std::size_t observations = 0, parameters = 0, epochParameters = 0;
+  double sigma0 = 0.0;
+  double phaseRms_m = 0.0, codeRms_m = 0.0;
+  io::Sp3Data orbits;                // the product, ITRF, 5 min
+  io::RinexClockData clocks;         // satellites and stations
+  std::filesystem::path sp3File, clockFile, jsonFile;
+  double peakRss_MB = 0.0;
+};
+
+using PodProgress = std::function<void(const std::string& line)>;
+
+PodResult runPod(const PodInputs& inputs, const PodOptions& options, const Config& config,
+                 const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
+                 const PodProgress& progress = {});
+
+}  // namespace michi::pod
