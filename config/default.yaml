@@ -134,9 +134,10 @@ pod:
   # A priori constraints of estimated force-model parameters, "PATTERN=SIGMA" (as
   # fit.parameter_sigmas): e.g. the paper's ["ECOM.*=3e-10"] (0.3 nm/s^2).
   parameter_sigmas: []
-  # Station datum: minimum (no-net-translation + no-net-rotation of the stations with SINEX
-  # coordinates) or fiducial (those stations constrained to their SINEX values).
-  datum: minimum
+  # Station datum over the stations with SINEX coordinates: nnr (no-net-rotation; the origin
+  # from the orbit dynamics), nnt+nnr (minimum constraints), or fiducial (constrained to their
+  # SINEX values).
+  datum: nnr
   # Sigma of the NNT/NNR conditions, or of each fiducial coordinate (m).
   datum_sigma_m: 0.001
   # Sigma of the other a priori coordinates (m): loose.

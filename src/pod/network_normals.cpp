@@ -20,12 +20,16 @@ using estim::ParameterType;
 bool used(const Candidate& c) { return c.modelled && (c.codeUsed || c.phaseUsed); }
 
 // --- station coordinates, with the datum --------------------------------------------------
-// Datum (pod.datum): "minimum": no-net-translation and no-net-rotation of the fiducial
+// Datum (pod.datum): "nnt+nnr": no-net-translation and no-net-rotation of the fiducial
 // stations' corrections from their a priori (SINEX) positions, sum(d_i) = 0 and
 // sum(u_i x d_i) = 0 with u_i the unit position vector (so both conditions are in metres),
-// each with sigma datumSigma_m; every coordinate loosely constrained (looseSigma_m) to keep the
-// system regular. "fiducial": each fiducial coordinate constrained to its a priori value with
-// sigma datumSigma_m, the others loose.
+// each with sigma datumSigma_m; "nnr": the rotation only, the origin then comes from the
+// orbits' dynamics (the centre of mass), which is right when the a priori coordinates are of
+// another epoch: an NNT to them forces their mean plate motion (2016-044 against IGS20 at
+// 2020.9: 7 cm in Z) between the stations and the dynamical origin, and the orbits absorb it
+// (measured: 22 cm against 2x cm with NNR only). Every coordinate loosely constrained
+// (looseSigma_m) to keep the system regular. "fiducial": each fiducial coordinate constrained
+// to its a priori value with sigma datumSigma_m, the others loose.
 class StationCoordinates final : public Parametrization {
  public:
   StationCoordinates(const PodOptions& o, std::vector<NetworkStation>& s) : opt_(o), st_(s) {}
@@ -51,7 +55,8 @@ class StationCoordinates final : public Parametrization {
     std::vector<std::size_t> fid;
     for (std::size_t s = 0; s < st_.size(); ++s)
       if (idx_[s] >= 0 && st_[s].fiducial) fid.push_back(s);
-    const bool minimum = opt_.datum == "minimum" && fid.size() >= 3;
+    const bool nnr = opt_.datum == "nnr" || opt_.datum == "nnt+nnr";
+    const bool minimum = nnr && fid.size() >= 3;
     for (std::size_t s = 0; s < st_.size(); ++s) {
       if (idx_[s] < 0) continue;
       const Eigen::Vector3d off = st_[s].prepared->state.position - st_[s].prepared->apriori;
@@ -61,7 +66,7 @@ class StationCoordinates final : public Parametrization {
     if (!minimum) return;
     const double p = 1.0 / (opt_.datumSigma_m * opt_.datumSigma_m);
     // NNT: sum over fiducials of (offset + d) = 0, per axis.
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 3 && opt_.datum == "nnt+nnr"; ++a) {
       std::vector<int> gi;
       std::vector<double> gv;
       double l = 0.0;

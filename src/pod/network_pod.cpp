@@ -453,7 +453,7 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.srpGps = p.getString("srp_gps");
   o.srpQzss = p.getString("srp_qzss");
   o.parameterSigmas = p.getStrings("parameter_sigmas");
-  o.datum = p.getChoice("datum", {"minimum", "fiducial"});
+  o.datum = p.getChoice("datum", {"nnr", "nnt+nnr", "fiducial"});
   o.datumSigma_m = p.getDouble("datum_sigma_m");
   o.looseSigma_m = p.getDouble("loose_sigma_m");
   o.convergence_m = p.getDouble("convergence_m");

@@ -39,7 +39,7 @@ struct PodOptions {
   double arc_h = 24.0;            // arc length (24; 30 needs the neighbour days' RINEX)
   std::string srpGps = "ecom2", srpQzss = "ecom2";
   std::vector<std::string> parameterSigmas;  // "PATTERN=SIGMA" (pod/parameter_selection.hpp)
-  std::string datum = "minimum";  // "minimum" (NNT+NNR) or "fiducial"
+  std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
   double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
   double looseSigma_m = 10.0;     // other coordinates
   double convergence_m = 0.002;   // largest orbit / station correction that ends the iterations
