@@ -74,10 +74,13 @@ michi_domain(pod DEPS michi_orbit michi_estim michi_obs michi_attitude)
 # Validation of products (SLR residuals, later overlaps and clock fits): reads products and
 # observations, never the estimator.
 michi_domain(report DEPS michi_obs michi_io)
+# The network observation simulator (michi simulate): real SP3 orbits and clocks as truth, the
+# observation model of obs/; never the estimator.
+michi_domain(sim DEPS michi_obs michi_io nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp")
 add_executable(michi ${app_sources})
-target_link_libraries(michi PRIVATE michi_report michi_pod michi_obs michi_estim michi_orbit michi_force michi_attitude michi_frames michi_ephem CLI11::CLI11)
+target_link_libraries(michi PRIVATE michi_sim michi_report michi_pod michi_obs michi_estim michi_orbit michi_force michi_attitude michi_frames michi_ephem CLI11::CLI11)
 
 if(MICHI_BUILD_TESTS)
   enable_testing()

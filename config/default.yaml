@@ -214,3 +214,42 @@ earth_orientation:
   subdaily_ocean_tides: true
   # IERS 2010 ch. 5.5.1 libration terms of polar motion (Table 5.1a) and UT1 (Table 5.1b).
   subdaily_libration: true
+
+# michi simulate: network observations from real SP3 orbits and clocks (truth), RINEX 3.04.
+simulate:
+  # Observation span (hours, from 00:00 of --day) and interval (s).
+  span_h: 24.0
+  interval_s: 30.0
+  # Seed of every random process (the same seed gives byte-identical files).
+  seed: 1
+  # Elevation mask of the simulated observations (degrees).
+  elevation_mask_deg: 5.0
+  # White noise per carrier at zenith (m); sigma(e) = sigma / sin(e).
+  code_sigma_m: 0.3
+  phase_sigma_m: 0.003
+  # Zenith wet delay random walk (mm per sqrt(hour)).
+  zwd_random_walk_mm_per_sqrt_h: 5.0
+  # Peak of the single-layer VTEC model (TECU, 14 h local time at the equator).
+  vtec_peak_tecu: 20.0
+  # Receiver clock random walk (s per sqrt(s)).
+  receiver_clock_random_walk_s_per_sqrt_s: 1.0e-10
+  # Injected events per station: cycle slips, share of code outliers, 1 ms clock jumps,
+  # receiver outages of gap_length_s. 0: a clean day.
+  slips_per_station: 0
+  outlier_rate: 0.0
+  clock_jumps_per_station: 0
+  gaps_per_station: 0
+  gap_length_s: 600.0
+  # RINEX APPROX POSITION XYZ = truth + white noise of this sigma per axis (m).
+  approx_position_sigma_m: 0.5
+  # Systems simulated (G GPS, J QZSS).
+  systems: GJ
+  # gzip the RINEX observation files (.rnx.gz).
+  gzip: false
+  # Stations simulated in parallel.
+  threads: 2
+  # RUN BY of the files and the analysis-centre code of the truth clocks / a priori SP3.
+  centre: SIM
+  # Ocean loading (BLQ, searched in order) and antenna files (ANTEX/NGS, searched in order).
+  blq: [tides/OLOAD_GO.BLQ, tides/oceanload_pride_FES2004.blq]
+  antennas: [antex/sidereon_igs20_gps_sats_plus_TRM59800_LEIAR20.atx, antex/orekit_igs20-small.atx, antex/ngs_abs.pcv]

@@ -33,6 +33,8 @@ michi_tests(obs)
 michi_tests(estim)
 michi_tests(pod)
 michi_tests(report)
+# tests/sim runs michi's PPP on simulated observations (the independent check of both).
+michi_tests(sim michi_pod)
 
 # The command line end to end: tests/app runs the built `michi` and reads its JSON.
 file(GLOB app_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp")

@@ -22,6 +22,7 @@ void addSppCommand(CLI::App& app, Context& ctx);
 void addSlrCommand(CLI::App& app, Context& ctx);
 void addCompareCommand(CLI::App& app, Context& ctx);
 void addClocksCommand(CLI::App& app, Context& ctx);
+void addSimulateCommand(CLI::App& app, Context& ctx);
 
 // The epoch in every scale, MJD(UTC), GPS week/second, day of year: `michi time --json` and the
 // "epoch" object of other commands' JSON.

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   app::addSlrCommand(app, ctx);
   app::addCompareCommand(app, ctx);
   app::addClocksCommand(app, ctx);
+  app::addSimulateCommand(app, ctx);
 
   try {
     app.parse(argc, argv);
