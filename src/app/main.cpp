@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   app::addCompareCommand(app, ctx);
   app::addClocksCommand(app, ctx);
   app::addPodCommand(app, ctx);
+  app::addSimulateCommand(app, ctx);
 
   try {
     app.parse(argc, argv);
