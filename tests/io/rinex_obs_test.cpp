@@ -72,12 +72,29 @@ std::size_t findLine(const std::vector<std::string>& l, const std::string& start
 // RINEX 3: awk over the satellite lines, fields at 4+16k), and for the twins also awk (see
 // hatanaka_test.cpp). Events (all flag 4, "RINEX FILE SPLICE" comments, blank epoch):
 //   grep -c -E '^ {28}[2-5][ 0-9]{2}[0-9] *$' on the body of the plain (or decompressed) file.
+// obs/2016_044_fullday (Hatanaka 1.0 + compress): `gzip -dc`, then tests/io/tools/crx1_decode.py
+// (a Python CRX 1.0 decoder sharing no code with michi; its output equals the plain Orekit
+// badg/brmu files on their common epochs), then convbin as above for epochs and satellite
+// records, and awk -f tests/io/tools/rinex2_counts.awk for epochs, records, non-blank values
+// and events (its epochs and records equal convbin's; on the plain orekit badg it gives the
+// row below: 599 12091 84251 4); events also by the grep above.
 struct FileCount {
   const char* file;
   double version;
   std::size_t epochs, satRecords, values, events;
 };
 const FileCount kFiles[] = {
+    {"2016_044_fullday/badg0440.16d.Z", 2.11, 2880, 55513, 386093, 23},
+    {"2016_044_fullday/brmu0440.16d.Z", 2.11, 2880, 52933, 316917, 0},
+    {"2016_044_fullday/bshm0440.16d.Z", 2.11, 2880, 53386, 395136, 0},
+    {"2016_044_fullday/cord0440.16d.Z", 2.11, 2880, 53872, 391660, 0},
+    {"2016_044_fullday/hob20440.16d.Z", 2.11, 2880, 47166, 282252, 0},
+    {"2016_044_fullday/lhaz0440.16d.Z", 2.11, 2795, 42544, 381573, 23},
+    {"2016_044_fullday/polv0440.16d.Z", 2.11, 2879, 56157, 437467, 23},
+    {"2016_044_fullday/savo0440.16d.Z", 2.11, 5760, 112864, 446345, 0},
+    {"2016_044_fullday/suth0440.16d.Z", 2.11, 2880, 28001, 195746, 0},
+    {"2016_044_fullday/tlse0440.16d.Z", 2.11, 2880, 72399, 679542, 95},
+    {"2016_044_fullday/tow20440.16d.Z", 2.11, 2880, 57925, 357238, 0},
     {"2016_044_orekit/azbh0440.16d.Z", 2.11, 376, 3819, 22914, 4},
     {"2016_044_orekit/badg0440.16o.Z", 2.11, 599, 12091, 84251, 4},
     {"2016_044_orekit/brig0440.16d.Z", 2.11, 418, 4469, 26743, 3},
