@@ -152,6 +152,8 @@ SinexData parseSinex(std::string text, std::string name) {
                                              blockLine, std::string(trim(line))));
       block = std::string(trim(line.substr(1)));
       // "SOLUTION/MATRIX_ESTIMATE L COVA": the block name is the first word.
+      if (block.starts_with("SOLUTION/MATRIX_ESTIMATE") && block.find(' ') != std::string::npos)
+        d.matrixEstimateForm = std::string(trim(std::string_view(block).substr(block.find(' '))));
       block = block.substr(0, block.find(' '));
       blockLine = r.lineNumber();
       continue;
@@ -208,6 +210,34 @@ SinexData parseSinex(std::string text, std::string name) {
     } else if (block == "SOLUTION/EPOCHS") {
       const auto f = siteFields(r, line);
       epochsOf[{f.code, f.point, f.solution}] = window(f);
+    } else if (block == "SOLUTION/MATRIX_ESTIMATE") {
+      // 1X,I5,1X,I5,3(1X,E21.14): row, first column, up to three values.
+      const auto f = splitFields(line);
+      if (f.size() < 3 || f.size() > 5)
+        r.fail(fmt::format("SOLUTION/MATRIX_ESTIMATE line has {} fields, expected 3 to 5", f.size()));
+      const int row = static_cast<int>(parseLong(r, f[0], "matrix row index"));
+      const int col = static_cast<int>(parseLong(r, f[1], "matrix column index"));
+      for (std::size_t k = 2; k < f.size(); ++k)
+        d.matrixEstimate[{row, col + static_cast<int>(k) - 2}] = parseDouble(r, f[k], "matrix value");
+    } else if (block == "SOLUTION/APRIORI") {
+      const auto f = splitFields(line);
+      if (f.size() < 10)
+        r.fail(fmt::format("SOLUTION/APRIORI line has {} fields, expected 10", f.size()));
+      const std::string type = upper(f[1]);
+      if (!(type.starts_with("STA") || type.starts_with("VEL"))) continue;
+      SinexEstimate e;
+      e.index = static_cast<int>(parseLong(r, f[0], "parameter index"));
+      e.type = type;
+      e.code = std::string(f[2]);
+      e.point = std::string(f[3]);
+      e.solution = std::string(f[4]);
+      if (auto t = epochField(r, f[5], "reference epoch")) e.referenceEpoch = *t;
+      e.unit = std::string(f[6]);
+      e.constraint = std::string(f[7]);
+      e.value = parseDouble(r, f[8], "a priori value");
+      e.sigma = parseDouble(r, f[9], "a priori standard deviation");
+      e.line = r.lineNumber();
+      d.apriori.push_back(std::move(e));
     } else if (block == "SOLUTION/ESTIMATE") {
       // INDEX TYPE CODE PT SOLN REF_EPOCH UNIT S VALUE STD_DEV (SINEX 2.02 section 2.3.12):
       // no field is blank in practice, so split on whitespace (this also reads 4-digit years).

@@ -1,7 +1,9 @@
 #pragma once
 // SINEX 2.xx station data (IERS "SINEX - Solution (Software/technique) INdependent EXchange
 // Format", version 2.02, 2006): the blocks SITE/ID, SITE/RECEIVER, SITE/ANTENNA,
-// SITE/ECCENTRICITY, SOLUTION/EPOCHS and SOLUTION/ESTIMATE; other blocks are counted.
+// SITE/ECCENTRICITY, SOLUTION/EPOCHS, SOLUTION/ESTIMATE, SOLUTION/APRIORI (station parameters)
+// and SOLUTION/MATRIX_ESTIMATE (as written); other blocks are counted. sinex_writer.hpp writes
+// these blocks.
 //
 // Units: m, m/yr in the file become m and m/s (velocity per Julian year of 365.25 days);
 // angles of SITE/ID stay in degrees. Times "YY:DDD:SSSSS" (or "YYYY:DDD:SSSSS") are read as
@@ -114,6 +116,11 @@ struct SinexData {
   std::vector<SinexAntenna> antennas;
   std::vector<SinexEccentricity> eccentricities;
   std::vector<SinexEstimate> estimates;  // station parameters only (STA?, VEL?)
+  std::vector<SinexEstimate> apriori;    // SOLUTION/APRIORI, station parameters only
+  // SOLUTION/MATRIX_ESTIMATE: its form ("L COVA", "U CORR", ...) and the entries as written,
+  // keyed by (row, column) parameter indices (1-based; only the written triangle).
+  std::string matrixEstimateForm;
+  std::map<std::pair<int, int>, double> matrixEstimate;
   std::map<std::string, std::size_t> otherParameterCounts;  // other ESTIMATE types
   std::map<std::string, std::size_t> blockCounts;           // data lines per block name
   std::vector<SinexStationSolution> solutions;
