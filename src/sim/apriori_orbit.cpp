@@ -15,8 +15,10 @@ InitialStateError initialStateError(std::uint64_t seed, const std::string& prn, 
   InitialStateError e;
   const double x0 = r.sign() * r.uniform(1.0, 2.0);
   e.position_m = Eigen::Vector3d(x0, r.normal(), 0.5 * r.normal());
-  e.velocity_mps = Eigen::Vector3d(r.sign() * r.uniform(1.0e-3, 1.5e-3),
-                                   -2.0 * n * x0 + r.uniform(-2e-5, 2e-5), 0.5e-3 * r.normal());
+  // Velocity error of 1-1.3 mm/s in a random direction of the radial/cross-track plane (each
+  // makes a bounded oscillation of ~7 m per mm/s), the along-track one nearly energy-matched.
+  const double m = r.uniform(1.0e-3, 1.3e-3), phi = r.uniform(0.0, 2.0 * M_PI);
+  e.velocity_mps = Eigen::Vector3d(m * std::cos(phi), -2.0 * n * x0 + r.uniform(-2e-5, 2e-5), m * std::sin(phi));
   return e;
 }
 

@@ -5,8 +5,9 @@
 // relative motion about a circular orbit (Clohessy & Wiltshire 1960, J. Aerospace Sci. 27:653;
 // Vallado, Fundamentals of Astrodynamics, 4th ed., eq. 6-66), in the radial / along-track /
 // cross-track frame of the truth: a smooth, orbit-like error, not white noise. Radial 1-2 m,
-// radial velocity 1-1.5 mm/s, the along-track velocity nearly energy-matched (-2 n x0, bounded)
-// plus up to 2e-5 m/s, which makes the along-track error grow by a few metres a day.
+// a velocity of 1-1.3 mm/s in the radial/cross-track plane, the along-track velocity nearly
+// energy-matched (-2 n x0, bounded) plus up to 2e-5 m/s, which makes the along-track error grow
+// by up to ~5 m a day on top of the once-per-revolution terms (up to ~35 m along-track).
 #include <Eigen/Core>
 
 #include <string>

@@ -260,8 +260,11 @@ void writeSatelliteClocks(const Writer& w, const std::vector<SatelliteTruth>& sa
     for (std::size_t k = 0; k < g.count; ++k)
       if (!std::isnan(s.clock_s[k])) v.push_back({g.at(k), s.clock_s[k], std::nullopt, std::nullopt, 0});
   }
+  // RINEX clock 3.00 (3-character names suffice for satellites; readers such as rtklib 2.4.3
+  // do not read the 3.04 layout).
+  d.header.version = 3.00;
   const auto p = w.path("truth", "satellite_clocks.clk");
-  io::writeRinexClock(p, d, w.scales, 3.04);
+  io::writeRinexClock(p, d, w.scales, 3.00);
   w.sum.files.push_back(p);
 }
 

@@ -10,6 +10,7 @@
 //  - injected slips and outliers are found by obs::preprocess at their epochs.
 #include "sim/simulate.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -25,6 +27,8 @@
 #include "obs/gnss_signals.hpp"
 #include "obs/preprocessing.hpp"
 #include "pod/ppp.hpp"
+#include "sim/apriori_orbit.hpp"
+#include "io/sp3.hpp"
 #include "support/real_environment.hpp"
 #include "support/test_data.hpp"
 
@@ -39,6 +43,7 @@ constexpr const char* kBlq2 = "tides/oceanload_pride_FES2004.blq";
 constexpr const char* kAtxGps = "antex/sidereon_igs20_gps_sats_plus_TRM59800_LEIAR20.atx";
 constexpr const char* kAtx = "antex/orekit_igs20-small.atx";
 constexpr const char* kNgs = "antex/ngs_abs.pcv";
+constexpr const char* kNav = "obs/2020_177/ESBC00DNK_R_20201770000_01D_MN.rnx.gz";
 
 #define MICHI_REQUIRE_SIM_DATA()  \
   do {                            \
@@ -80,6 +85,13 @@ EnvironmentFactory environment() {
   return [](const time::Epoch& a, const time::Epoch& b) {
     return std::make_shared<const force::EnvironmentProvider>(test::realEnvironmentOver(a, b));
   };
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 nlohmann::json readJson(const std::filesystem::path& p) {
@@ -173,7 +185,7 @@ TEST_F(SimulatedDay, PppOnSimulatedStationFindsTheTruth) {
     pod::PppOptions o;  // the defaults of config/default.yaml "ppp", 10 deg mask
     const auto env = test::realEnvironmentOver(options(24, 300).start - 7200.0, options(24, 300).start + 93600.0);
     const pod::PppResult r = pod::runPpp(in, o, env);
-    Eigen::Vector3d xyz;
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
     for (const auto& st : truth["stations"])
       if (st["code"] == code)
         xyz = Eigen::Vector3d(st["position_ecef_m"][0], st["position_ecef_m"][1], st["position_ecef_m"][2]);
@@ -214,6 +226,212 @@ TEST_F(SimulatedDay, PppOnSimulatedStationFindsTheTruth) {
     const double rms = std::sqrt(s2 / static_cast<double>(n));
     std::printf("%s ZTD RMS %.1f mm over %zu nodes\n", code, rms * 1e3, n);
     EXPECT_LT(rms, 0.005);
+  }
+}
+
+}  // namespace michi::sim
+
+namespace michi::sim {
+
+namespace {
+
+// rtklib options of the independent check (Debian rnx2rtkp 2.4.3): static PPP, IF, ZTD +
+// gradients estimated, solid tide + ocean loading (no ERP file: no pole tide), satellite and
+// receiver PCV, wind-up, eclipsing satellites excluded, GPS only, 10 deg, the antenna delta of
+// the truth. rtklib picks C1C for the GPS L1 code (its priority list): the simulated C1C - C1W
+// satellite biases (+-0.09 m) stay in its IF code.
+std::string rtklibOptions(const Eigen::Vector3d& une) {
+  return fmt::format(
+      "pos1-posmode=ppp-static\npos1-frequency=l1+2\npos1-soltype=forward\npos1-elmask=10\n"
+      "pos1-dynamics=off\npos1-tidecorr=otl\npos1-ionoopt=dual-freq\npos1-tropopt=est-ztdgrad\n"
+      "pos1-sateph=precise\npos1-posopt1=on\npos1-posopt2=on\npos1-posopt3=on\npos1-posopt4=on\n"
+      "pos1-navsys=1\npos2-armode=off\nout-solformat=xyz\n"
+      "file-satantfile={}\nfile-rcvantfile={}\nfile-blqfile={}\n"
+      "ant1-anttype=*\nant1-antdele={:.4f}\nant1-antdeln={:.4f}\nant1-antdelu={:.4f}\n",
+      test::dataFile(kAtxGps).string(), test::dataFile(kNgs).string(), test::dataFile(kBlq).string(),
+      une(2), une(1), une(0));
+}
+
+// The last solution of an rtklib .pos file in xyz format.
+std::optional<Eigen::Vector3d> lastRtklibPosition(const std::filesystem::path& pos) {
+  std::ifstream f(pos);
+  std::string line;
+  std::optional<Eigen::Vector3d> last;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '%') continue;
+    std::istringstream s(line);
+    std::string date, time;
+    double x, y, z;
+    if (s >> date >> time >> x >> y >> z) last = Eigen::Vector3d(x, y, z);
+  }
+  return last;
+}
+
+}  // namespace
+
+// rtklib's rnx2rtkp (an independent RINEX reader and observation model) in ppp-static mode on a
+// simulated file with the truth products: within 3 cm of the truth. rtklib models the same
+// effects differently (NMF-like mapping in its filter, its own tides, no pole tide without ERP,
+// nominal yaw), so mm agreement is not expected; a sign or unit error of the simulator (a PCO,
+// the wind-up, a clock, the light time) would be decimetres.
+TEST_F(SimulatedDay, RtklibPppStaticFindsTheTruth) {
+  MICHI_REQUIRE_SIM_DATA();
+  MICHI_REQUIRE_DATA(kNav);
+  if (std::system("command -v rnx2rtkp > /dev/null 2>&1") != 0) GTEST_SKIP() << "rnx2rtkp (Debian rtklib) not installed";
+  const nlohmann::json truth = readJson(*dir_ / "truth/stations.json");
+  const char* code = "DGAR";
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), une = Eigen::Vector3d::Zero();
+  for (const auto& st : truth["stations"])
+    if (st["code"] == code) {
+      xyz = Eigen::Vector3d(st["position_ecef_m"][0], st["position_ecef_m"][1], st["position_ecef_m"][2]);
+      une = Eigen::Vector3d(st["eccentricity_une_m"][0], st["eccentricity_une_m"][1], st["eccentricity_une_m"][2]);
+    }
+  const auto conf = *dir_ / "rtklib.conf";
+  {
+    std::ofstream f(conf);
+    f << rtklibOptions(une);
+  }
+  const auto pos = *dir_ / "rtklib_dgar.pos";
+  // rtklib needs a navigation file even with precise products (it only checks health there),
+  // and takes precise orbits only from files ending in lower-case ".sp3".
+  const auto sp3 = *dir_ / "truth_orbits.sp3";
+  std::filesystem::copy_file(test::dataFile(kSp3), sp3, std::filesystem::copy_options::overwrite_existing);
+  const std::string cmd = fmt::format("rnx2rtkp -k '{}' -o '{}' '{}' '{}' '{}' '{}' > '{}' 2>&1", conf.string(), pos.string(),
+                                      station(code).file.string(), test::dataFile(kNav).string(), sp3.string(),
+                                      (*dir_ / "truth/satellite_clocks.clk").string(), (*dir_ / "rtklib.log").string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto p = lastRtklibPosition(pos);
+  ASSERT_TRUE(p.has_value()) << "no solution in " << pos;
+  const Eigen::Vector3d d = frames::ecefToEnu(frames::ecefToGeodetic(xyz), *p - xyz);
+  std::printf("%s rtklib ppp-static - truth: E %.1f N %.1f U %.1f mm\n", code, d(0) * 1e3, d(1) * 1e3, d(2) * 1e3);
+  EXPECT_LT(std::hypot(d(0), d(1)), 0.03);
+  EXPECT_LT(std::abs(d(2)), 0.03);
+}
+
+// The same seed gives byte-identical files, whatever the thread count; another seed does not.
+TEST(Simulate, SameSeedSameBytes) {
+  MICHI_REQUIRE_SIM_DATA();
+  SimulationOptions o = options(2.0, 30.0);
+  o.slipsPerStation = 3;
+  o.outlierRate = 0.002;
+  o.clockJumpsPerStation = 1;
+  o.gapsPerStation = 1;
+  o.gzip = true;
+  const auto a = test::tempDir("sim_seed_a"), b = test::tempDir("sim_seed_b"), c = test::tempDir("sim_seed_c");
+  o.threads = 2;
+  const SimulationSummary sa = simulate(inputs(a, {"DGAR", "KOKB", "TONG"}), o, *test::realTimeScales(), environment());
+  o.threads = 1;
+  const SimulationSummary sb = simulate(inputs(b, {"DGAR", "KOKB", "TONG"}), o, *test::realTimeScales(), environment());
+  ASSERT_EQ(sa.files.size(), sb.files.size());
+  ASSERT_GT(sa.files.size(), 10u);
+  for (std::size_t i = 0; i < sa.files.size(); ++i) {
+    const auto rel = std::filesystem::relative(sa.files[i], a);
+    EXPECT_EQ(rel, std::filesystem::relative(sb.files[i], b));
+    EXPECT_EQ(slurp(sa.files[i]), slurp(b / rel)) << rel;
+  }
+  o.seed += 1;
+  const SimulationSummary sc = simulate(inputs(c, {"DGAR"}), o, *test::realTimeScales(), environment());
+  EXPECT_NE(slurp(sc.stations.front().file), slurp(sa.stations.front().file));
+}
+
+// Injected cycle slips, code outliers and clock jumps are found by michi's preprocessing at
+// their epochs: a new arc (MW or GF) at the slip epoch, the outlier epoch rejected, the jump
+// repaired. Asserted: every clock jump, >= 90 % of the slips and of the outliers.
+TEST(Simulate, PreprocessingFindsInjectedEvents) {
+  MICHI_REQUIRE_SIM_DATA();
+  SimulationOptions o = options(6.0, 30.0);
+  o.slipsPerStation = 10;
+  o.outlierRate = 0.002;
+  o.clockJumpsPerStation = 2;
+  const auto dir = test::tempDir("sim_events");
+  const SimulationSummary s = simulate(inputs(dir, {"DGAR", "KOKB"}), o, *test::realTimeScales(), environment());
+  const nlohmann::json events = readJson(dir / "truth/events.json");
+  const auto& scales = *test::realTimeScales();
+  std::map<std::string, std::size_t> injected, found;
+  for (const auto& st : s.stations) {
+    const io::RinexObsData data = io::readRinexObs(st.file, scales);
+    obs::PreprocessingOptions po;
+    po.interval_s = 0.0;  // every epoch
+    const obs::PreprocessingResult pre = obs::preprocess(data, po);
+    std::set<std::pair<std::string, std::string>> arcStarts, kept;
+    for (const auto& a : pre.arcs)
+      if (a.startReason == "mw" || a.startReason == "gf") arcStarts.insert({a.sat, scales.iso(a.start, time::TimeScale::GPST, 1)});
+    for (const auto& x : pre.observations) kept.insert({x.sat, scales.iso(x.epoch, time::TimeScale::GPST, 1)});
+    std::set<std::string> jumps;
+    for (const auto& j : pre.clockJumps) jumps.insert(scales.iso(j.epoch, time::TimeScale::GPST, 1));
+    for (const auto& e : events) {
+      if (e["station"] != st.longName) continue;
+      const std::string type = e["type"];
+      ++injected[type];
+      if (type == "slip" && arcStarts.count({e["sat"], e["epoch"]})) ++found[type];
+      if (type == "outlier" && !kept.count({e["sat"], e["epoch"]})) ++found[type];
+      if (type == "clock_jump" && jumps.count(e["epoch"])) ++found[type];
+    }
+  }
+  for (const auto& [type, n] : injected) std::printf("%s: %zu injected, %zu found\n", type.c_str(), n, found[type]);
+  ASSERT_EQ(injected["slip"], 20u);
+  ASSERT_EQ(injected["clock_jump"], 4u);
+  ASSERT_GT(injected["outlier"], 5u);
+  EXPECT_EQ(found["clock_jump"], 4u);
+  EXPECT_GE(found["slip"], 18u);
+  EXPECT_GE(static_cast<double>(found["outlier"]), 0.9 * static_cast<double>(injected["outlier"]));
+}
+
+}  // namespace michi::sim
+
+namespace michi::sim {
+
+// The a priori SP3 is the truth perturbed per satellite by >= 1 m and >= 1 mm/s at the start
+// (velocity from the first two samples, 5 min apart), smoothly (the error changes by far less
+// than a metre between samples) and by less than 50 m (GPS) / 100 m (QZSS) over the day.
+TEST_F(SimulatedDay, AprioriOrbitsArePerturbedSmoothly) {
+  MICHI_REQUIRE_SIM_DATA();
+  const auto& scales = *test::realTimeScales();
+  const io::Sp3Data truth = io::readSp3(test::dataFile(kSp3), scales);
+  const io::Sp3Data apr = io::readSp3(*dir_ / "apriori/SIM0MGXAPR_20201770000_01D_05M_ORB.SP3", scales);
+  ASSERT_EQ(truth.epochs.size(), apr.epochs.size());
+  std::size_t sats = 0;
+  for (const auto& s : truth.header.satellites) {
+    std::vector<Eigen::Vector3d> d;
+    for (std::size_t i = 0; i < truth.epochs.size(); ++i) {
+      const io::Sp3Record* a = truth.epochs[i].find(s.id);
+      const io::Sp3Record* b = apr.epochs[i].find(s.id);
+      if (!a || !b || !a->position_m || !b->position_m) break;
+      d.emplace_back((*b->position_m)[0] - (*a->position_m)[0], (*b->position_m)[1] - (*a->position_m)[1],
+                     (*b->position_m)[2] - (*a->position_m)[2]);
+    }
+    if (d.size() < 100 || (s.id[0] != 'G' && s.id[0] != 'J')) continue;
+    ++sats;
+    SCOPED_TRACE(s.id);
+    EXPECT_GE(d[0].norm(), 1.0);
+    // In the rotating RTN frame the initial error is >= 1 mm/s (next test); seen in ITRS over the
+    // first 5 min the frame's rotation (n |dr| ~ 0.3 mm/s) adds to or subtracts from it.
+    EXPECT_GE((d[1] - d[0]).norm() / 300.0, 0.5e-3);
+    double maxNorm = 0, maxSecond = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      maxNorm = std::max(maxNorm, d[i].norm());
+      if (i >= 2) maxSecond = std::max(maxSecond, (d[i] - 2 * d[i - 1] + d[i - 2]).norm());
+    }
+    EXPECT_LT(maxNorm, s.id[0] == 'G' ? 50.0 : 100.0);  // QZSS: n half of GPS's, amplitudes twice
+    EXPECT_LT(maxSecond, 0.2);
+  }
+  EXPECT_GT(sats, 30u);
+}
+
+}  // namespace michi::sim
+
+namespace michi::sim {
+
+TEST(AprioriOrbit, InitialStateErrorIsAtLeastOneMetreAndOneMillimetrePerSecond) {
+  const double n = 1.4585e-4;  // GPS mean motion, rad/s
+  for (int i = 1; i <= 32; ++i) {
+    const std::string prn = fmt::format("G{:02d}", i);
+    const InitialStateError e = initialStateError(7, prn, n);
+    EXPECT_GE(e.position_m.norm(), 1.0) << prn;
+    EXPECT_GE(e.velocity_mps.norm(), 1.0e-3) << prn;
+    // The CW solution starts at the initial error, and its along-track drift stays a few metres a day.
+    EXPECT_LT((cwPositionError(e, n, 0.0) - e.position_m).norm(), 1e-12);
+    EXPECT_LT(cwPositionError(e, n, 86400.0).norm(), 30.0);
   }
 }
 
