@@ -48,7 +48,7 @@ struct ReceiverEpoch {
   time::Epoch t, tr;                    // nominal epoch, true reception time
   force::Environment env, envR;
   frames::Geodetic geod;                // of the displaced marker
-  Eigen::Vector3d rcvG = Eigen::Vector3d::Zero();
+  Eigen::Vector3d arpI = Eigen::Vector3d::Zero(), rcvG = Eigen::Vector3d::Zero();
   Eigen::Vector3d northG = Eigen::Vector3d::Zero(), westG = Eigen::Vector3d::Zero();
   double mjd = 0, zhd = 0, zwd = 0;
 };
@@ -155,7 +155,8 @@ class StationSimulator {
     const Eigen::Vector3d marker =
         st_.position + obs::stationDisplacement(r.env, st_.position, st_.blq ? &*st_.blq : nullptr);
     r.geod = frames::ecefToGeodetic(marker);
-    r.rcvG = r.envR.itrsToGcrs * (marker + arpOffset_);
+    r.arpI = marker + arpOffset_;
+    r.rcvG = r.envR.itrsToGcrs * r.arpI;
     const Eigen::Matrix3d enu = frames::ecefToEnuRotation(r.geod);
     r.northG = r.env.itrsToGcrs * enu.row(1).transpose();
     r.westG = -(r.env.itrsToGcrs * enu.row(0).transpose());
@@ -185,6 +186,14 @@ class StationSimulator {
 
   void modelSatellite(std::size_t k, const ReceiverEpoch& r, std::size_t si) {
     const SatelliteTruth& s = t_.sats[si];
+    // Cheap visibility test first (the geometric elevation at the epoch, 2 degrees of margin):
+    // the light time below costs a few Environment evaluations.
+    Eigen::Vector3d x0;
+    if (!t_.eph.position(s.prn, r.t, x0) ||
+        frames::azimuthElevation(r.geod, x0 - r.arpI).elevation_rad < (t_.opt.elevationMask_deg - 2.0) * kDeg) {
+      windupStarted_.erase(si);
+      return;
+    }
     bool ok = true;
     const auto satG = [&](const time::Epoch& t) {
       Eigen::Vector3d x;
@@ -252,7 +261,7 @@ class StationSimulator {
     return c.hour + c.minute / 60.0 + c.second / 3600.0;
   }
 
-  // Slips (integer jumps, different on the two carriers: MW and GF both see them) and code
+  // Slips (integer jumps, different on the two carriers) and code
   // outliers, on observations inside a pass (a few epochs of the same satellite on both sides).
   void planSlipsAndOutliers() {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> at;  // (sat, epoch) -> index
@@ -272,7 +281,9 @@ class StationSimulator {
       const CleanObs& c = clean_[static_cast<std::size_t>(rnd_.integer(0, static_cast<long>(clean_.size()) - 1))];
       if (!inside(c, 6) || busy.count({c.sat, c.epoch}) || c.elevation < 15 * kDeg) continue;
       long n1 = 0, n2 = 0;
-      while (n1 == n2) {
+      // |n1 - n2| >= 2: a jump of >= 2 wide-lane cycles in MW (slips with n1 - n2 = +-1 and a GF
+      // change below 0.1 m, e.g. (5, 4), are the blind spot of MW + GF screening).
+      while (std::abs(n1 - n2) < 2) {
         n1 = rnd_.integer(-9, 9);
         n2 = rnd_.integer(-9, 9);
       }
@@ -421,8 +432,13 @@ std::optional<double> SatelliteTruth::clockAt(const Grid& grid, const time::Epoc
   if (u < 0 || u > static_cast<double>(grid.count - 1)) return std::nullopt;
   const auto i = std::min(static_cast<std::size_t>(std::floor(u)), grid.count - 2);
   const double a = clock_s[i], b = clock_s[i + 1];
-  if (std::isnan(a) || std::isnan(b)) return std::nullopt;
   const double w = u - static_cast<double>(i);
+  // Just before the first product sample (an emission ~0.07 s before the first reception of
+  // the day): the next interval's line, extended by at most 1 s.
+  if (std::isnan(a) && !std::isnan(b) && i + 2 < grid.count && !std::isnan(clock_s[i + 2]) &&
+      (1.0 - w) * grid.interval_s <= 1.0)
+    return b + (w - 1.0) * (clock_s[i + 2] - b);
+  if (std::isnan(a) || std::isnan(b)) return std::nullopt;
   return a + w * (b - a);
 }
 

@@ -50,7 +50,8 @@ struct SatelliteTruth {
   bool modelClock = false;                  // seeded process (no product clock)
   std::map<std::string, double> codeBias_m;  // per code type, SUBTRACTED from the code
   double phaseBias1_cycles = 0, phaseBias2_cycles = 0;  // SUBTRACTED from the phase (cycles)
-  // Truth clock at t: linear between the grid samples around t; nullopt outside or next to NaN.
+  // Truth clock at t: linear between the grid samples around t (within 1 s before the first
+  // valid sample: the line of the first interval); nullopt outside or next to NaN.
   std::optional<double> clockAt(const Grid& grid, const time::Epoch& t) const;
 };
 
