@@ -28,6 +28,7 @@
 #include "obs/preprocessing.hpp"
 #include "pod/ppp.hpp"
 #include "sim/apriori_orbit.hpp"
+#include "io/rinex_clock.hpp"
 #include "io/sp3.hpp"
 #include "support/real_environment.hpp"
 #include "support/test_data.hpp"
@@ -433,6 +434,37 @@ TEST(AprioriOrbit, InitialStateErrorIsAtLeastOneMetreAndOneMillimetrePerSecond) 
     EXPECT_LT((cwPositionError(e, n, 0.0) - e.position_m).norm(), 1e-12);
     EXPECT_LT(cwPositionError(e, n, 86400.0).norm(), 30.0);
   }
+}
+
+}  // namespace michi::sim
+
+namespace michi::sim {
+
+// A satellite without a clock in the truth products gets a seeded clock process, written to
+// truth/satellite_clocks.clk, and is observed: the truth SP3 with G01's clocks removed.
+TEST(Simulate, SatelliteWithoutClockGetsASeededProcess) {
+  MICHI_REQUIRE_SIM_DATA();
+  const auto& scales = *test::realTimeScales();
+  const auto dir = test::tempDir("sim_noclock");
+  io::Sp3Data sp3 = io::readSp3(test::dataFile(kSp3), scales);
+  for (auto& e : sp3.epochs)
+    for (auto& r : e.records)
+      if (r.sat == "G01") r.clock_s.reset();
+  io::writeSp3(dir / "noclock.sp3", sp3, scales);
+  SimulationInputs in = inputs(dir / "out", {"DGAR"});
+  in.truthSp3 = {dir / "noclock.sp3"};
+  const SimulationSummary s = simulate(in, options(2.0, 30.0), scales, environment());
+  EXPECT_EQ(s.satellitesModelClock, std::vector<std::string>{"G01"});
+  const io::RinexClockData clk = io::readRinexClock(dir / "out/truth/satellite_clocks.clk", scales);
+  ASSERT_TRUE(clk.satellites.count("G01"));
+  EXPECT_EQ(clk.satellites.at("G01").size(), 240u + 2u);  // 2 h of 30 s, and 1 sample before and after
+  std::size_t g01 = 0;
+  for (const auto& e : io::readRinexObs(s.stations.front().file, scales).epochs)
+    for (const auto& o : e.sats) g01 += o.sat == "G01";
+  const nlohmann::json sats = readJson(dir / "out/truth/satellites.json");
+  EXPECT_EQ(sats["G01"]["clock"], "seeded process");
+  EXPECT_GT(g01, 100u);
+  std::printf("G01 observed at %zu epochs with its seeded clock\n", g01);
 }
 
 }  // namespace michi::sim
