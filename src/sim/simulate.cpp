@@ -303,7 +303,7 @@ nlohmann::json stationJson(const StationSetup& s, const StationResult& r, const 
           {"biases", r.biases}, {"epochs", r.rinex.epochs.size()}, {"observations", r.observations}};
 }
 
-void writeApriori(const Writer& w, const obs::PreciseEphemeris&) {
+void writeApriori(const Writer& w) {
   for (const auto& f : w.in.truthSp3) {
     const io::Sp3Data truth = io::readSp3(f, w.scales);
     std::string name = f.filename().string();
@@ -402,8 +402,13 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
   for (const auto& code : selectSites(snx, in, opt.start)) stations.push_back(stationSetup(si, code, opt.start));
   if (stations.empty()) throw Error("simulate: no station with a position in " + in.stations.string());
   std::set<std::string> noPcv;
-  for (const auto& s : stations)
+  for (const auto& s : stations) {
     if (!s.antenna) noPcv.insert(s.antennaTypeRadome);
+    if (!s.blq) sum.warnings.push_back(s.code + ": in no BLQ file, simulated without ocean loading");
+  }
+  for (const auto& s : sats.sats)
+    if (!s.antenna) sum.warnings.push_back(s.prn + ": satellite antenna in no antenna file, zero PCO/PCV");
+  for (const auto& w : sum.warnings) spdlog::warn("simulate: {}", w);
   sum.antennasWithoutPcv.assign(noPcv.begin(), noPcv.end());
 
   say(fmt::format("{} stations, {} satellites, {} epochs of {} s: environment", stations.size(),
@@ -449,7 +454,7 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
   writeSatelliteClocks(w, sats.sats, clockGrid);
   writeReceiverClocks(w, stations, res, grid);
   say("writing the a priori orbits");
-  writeApriori(w, eph);
+  writeApriori(w);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

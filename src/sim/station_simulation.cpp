@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 
 #include "obs/antenna_correction.hpp"
@@ -25,7 +24,6 @@ namespace {
 
 constexpr double kC = obs::kSpeedOfLight;
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // First-order ionospheric delay I = 40.3 STEC / f^2 (m), STEC in electrons/m^2; 1 TECU = 1e16.
 constexpr double kIonoFactor = 40.3e16;
 constexpr double kEarthRadius = 6371e3;      // single-layer model (m)
