@@ -85,6 +85,7 @@ StationSetup stationSetup(const StationInputs& in, const std::string& code, cons
   s.longName = code + "00XXX";  // IGS 9-character name; the country is not in the SINEX
   s.position = *in.snx.positionAt(code, t, true);
   s.geodetic = frames::ecefToGeodetic(s.position);
+  if (const io::SinexSite* site = in.snx.site(code)) s.domes = site->domes;
   if (const io::SinexReceiver* r = in.snx.receiverAt(code, t)) {
     s.receiverType = r->type;
     s.receiverSerial = r->serial;
@@ -293,7 +294,7 @@ void writeTroposphere(const Writer& w, const StationSetup& s, const StationResul
 }
 
 nlohmann::json stationJson(const StationSetup& s, const StationResult& r, const std::string& file) {
-  return {{"code", s.code}, {"name", s.longName}, {"file", file},
+  return {{"code", s.code}, {"name", s.longName}, {"domes", s.domes}, {"file", file},
           {"position_ecef_m", {s.position(0), s.position(1), s.position(2)}},
           {"approx_position_ecef_m", {r.approxPosition(0), r.approxPosition(1), r.approxPosition(2)}},
           {"lat_deg", s.geodetic.lat_rad * 180 / M_PI}, {"lon_deg", s.geodetic.lon_rad * 180 / M_PI},

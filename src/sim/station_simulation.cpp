@@ -357,6 +357,7 @@ class StationSimulator {
     io::RinexObsHeader& h = res_.rinex.header;
     h.version = 3.04;
     h.markerName = st_.code;
+    h.markerNumber = st_.domes;
     h.receiverType = st_.receiverType;
     h.receiverNumber = st_.receiverSerial;
     h.receiverVersion = st_.receiverFirmware;

@@ -58,6 +58,7 @@ struct SatelliteTruth {
 // A station from the SINEX with its models.
 struct StationSetup {
   std::string code, longName;               // "ABPO", "ABPO00XXX"
+  std::string domes;                        // "33302M001" (SITE/ID), RINEX MARKER NUMBER
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // marker, ITRS (truth)
   frames::Geodetic geodetic;
   Eigen::Vector3d eccentricityUne = Eigen::Vector3d::Zero();  // ARP - marker: up, north, east
