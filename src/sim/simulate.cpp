@@ -85,6 +85,7 @@ StationSetup stationSetup(const StationInputs& in, const std::string& code, cons
   s.longName = code + "00XXX";  // IGS 9-character name; the country is not in the SINEX
   s.position = *in.snx.positionAt(code, t, true);
   s.geodetic = frames::ecefToGeodetic(s.position);
+  if (const io::SinexSite* site = in.snx.site(code)) s.domes = site->domes;
   if (const io::SinexReceiver* r = in.snx.receiverAt(code, t)) {
     s.receiverType = r->type;
     s.receiverSerial = r->serial;
@@ -260,8 +261,11 @@ void writeSatelliteClocks(const Writer& w, const std::vector<SatelliteTruth>& sa
     for (std::size_t k = 0; k < g.count; ++k)
       if (!std::isnan(s.clock_s[k])) v.push_back({g.at(k), s.clock_s[k], std::nullopt, std::nullopt, 0});
   }
+  // RINEX clock 3.00 (3-character names suffice for satellites; readers such as rtklib 2.4.3
+  // do not read the 3.04 layout).
+  d.header.version = 3.00;
   const auto p = w.path("truth", "satellite_clocks.clk");
-  io::writeRinexClock(p, d, w.scales, 3.04);
+  io::writeRinexClock(p, d, w.scales, 3.00);
   w.sum.files.push_back(p);
 }
 
@@ -290,7 +294,7 @@ void writeTroposphere(const Writer& w, const StationSetup& s, const StationResul
 }
 
 nlohmann::json stationJson(const StationSetup& s, const StationResult& r, const std::string& file) {
-  return {{"code", s.code}, {"name", s.longName}, {"file", file},
+  return {{"code", s.code}, {"name", s.longName}, {"domes", s.domes}, {"file", file},
           {"position_ecef_m", {s.position(0), s.position(1), s.position(2)}},
           {"approx_position_ecef_m", {r.approxPosition(0), r.approxPosition(1), r.approxPosition(2)}},
           {"lat_deg", s.geodetic.lat_rad * 180 / M_PI}, {"lon_deg", s.geodetic.lon_rad * 180 / M_PI},
@@ -300,7 +304,7 @@ nlohmann::json stationJson(const StationSetup& s, const StationResult& r, const 
           {"biases", r.biases}, {"epochs", r.rinex.epochs.size()}, {"observations", r.observations}};
 }
 
-void writeApriori(const Writer& w, const obs::PreciseEphemeris&) {
+void writeApriori(const Writer& w) {
   for (const auto& f : w.in.truthSp3) {
     const io::Sp3Data truth = io::readSp3(f, w.scales);
     std::string name = f.filename().string();
@@ -399,8 +403,13 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
   for (const auto& code : selectSites(snx, in, opt.start)) stations.push_back(stationSetup(si, code, opt.start));
   if (stations.empty()) throw Error("simulate: no station with a position in " + in.stations.string());
   std::set<std::string> noPcv;
-  for (const auto& s : stations)
+  for (const auto& s : stations) {
     if (!s.antenna) noPcv.insert(s.antennaTypeRadome);
+    if (!s.blq) sum.warnings.push_back(s.code + ": in no BLQ file, simulated without ocean loading");
+  }
+  for (const auto& s : sats.sats)
+    if (!s.antenna) sum.warnings.push_back(s.prn + ": satellite antenna in no antenna file, zero PCO/PCV");
+  for (const auto& w : sum.warnings) spdlog::warn("simulate: {}", w);
   sum.antennasWithoutPcv.assign(noPcv.begin(), noPcv.end());
 
   say(fmt::format("{} stations, {} satellites, {} epochs of {} s: environment", stations.size(),
@@ -446,7 +455,7 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
   writeSatelliteClocks(w, sats.sats, clockGrid);
   writeReceiverClocks(w, stations, res, grid);
   say("writing the a priori orbits");
-  writeApriori(w, eph);
+  writeApriori(w);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

@@ -50,13 +50,15 @@ struct SatelliteTruth {
   bool modelClock = false;                  // seeded process (no product clock)
   std::map<std::string, double> codeBias_m;  // per code type, SUBTRACTED from the code
   double phaseBias1_cycles = 0, phaseBias2_cycles = 0;  // SUBTRACTED from the phase (cycles)
-  // Truth clock at t: linear between the grid samples around t; nullopt outside or next to NaN.
+  // Truth clock at t: linear between the grid samples around t (within 1 s before the first
+  // valid sample: the line of the first interval); nullopt outside or next to NaN.
   std::optional<double> clockAt(const Grid& grid, const time::Epoch& t) const;
 };
 
 // A station from the SINEX with its models.
 struct StationSetup {
   std::string code, longName;               // "ABPO", "ABPO00XXX"
+  std::string domes;                        // "33302M001" (SITE/ID), RINEX MARKER NUMBER
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // marker, ITRS (truth)
   frames::Geodetic geodetic;
   Eigen::Vector3d eccentricityUne = Eigen::Vector3d::Zero();  // ARP - marker: up, north, east
