@@ -57,6 +57,19 @@ endif()
 set_tests_properties(Campaign.ThreeDaysRestart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
 
+# The same campaign through campaign/profiles/slurm on a real one-node Slurm (munge, slurmctld,
+# slurmd on localhost) that scripts/slurm-local.sh starts and stops; compared with the local run.
+# Skipped (77) with the reason when slurm-wlm/munge are missing or the daemons cannot start.
+if(SNAKEMAKE_EXECUTABLE)
+  add_test(NAME Campaign.SlurmOneNode
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/campaign/slurm_campaign_test.sh" "$<TARGET_FILE:michi>")
+else()
+  add_test(NAME Campaign.SlurmOneNode
+           COMMAND sh -c "echo 'Campaign.SlurmOneNode: skipped: snakemake not found (scripts/setup.sh installs it)'; exit 77")
+endif()
+set_tests_properties(Campaign.SlurmOneNode PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2
+                     RUN_SERIAL TRUE ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+
 if(MICHI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
