@@ -132,8 +132,9 @@ pod:
   srp_gps: ecom2
   srp_qzss: ecom2
   # A priori constraints of estimated force-model parameters, "PATTERN=SIGMA" (as
-  # fit.parameter_sigmas): e.g. the paper's ["ECOM.*=3e-10"] (0.3 nm/s^2).
-  parameter_sigmas: []
+  # fit.parameter_sigmas), about the a priori fit's values. Default: the periodic ECOM2 terms at
+  # the paper's 0.3 nm/s^2 (2016-044 real network: GPS 22.9 cm against ESA, 34.2 cm free).
+  parameter_sigmas: ["ECOM2.D2*=3e-10", "ECOM2.B1*=3e-10", "ECOM2.D4*=3e-10"]
   # Station datum over the stations with SINEX coordinates: nnr (no-net-rotation; the origin
   # from the orbit dynamics), nnt+nnr (minimum constraints), or fiducial (constrained to their
   # SINEX values).

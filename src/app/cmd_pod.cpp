@@ -82,7 +82,7 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["phase_rms_m"] = r.phaseRms_m;
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;
-  j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}};
+  j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}, {"stations", r.sinexFile.string()}};
   j["steps"] = nlohmann::json::array();
   for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
   j["iterations"] = nlohmann::json::array();

@@ -95,6 +95,24 @@ class StationCoordinates final : public Parametrization {
       ne.add(gi, gv, l, p);
     }
   }
+  std::vector<std::size_t> sigmaIndices() const override {
+    std::vector<std::size_t> v;
+    for (std::size_t s = 0; s < st_.size(); ++s)
+      if (idx_[s] >= 0)
+        for (int a = 0; a < 3; ++a) v.push_back(static_cast<std::size_t>(idx_[s] + a));
+    return v;
+  }
+  void storeCovariance(const Eigen::MatrixXd& cov, std::size_t offset) override {
+    int row = 0;
+    for (std::size_t s = 0; s < st_.size(); ++s) {
+      st_[s].covarianceRow = idx_[s] >= 0 ? row : -1;
+      if (idx_[s] < 0) continue;
+      st_[s].report.covariance = cov.block<3, 3>(static_cast<Eigen::Index>(offset) + row, static_cast<Eigen::Index>(offset) + row);
+      row += 3;
+    }
+    joint_ = cov.block(static_cast<Eigen::Index>(offset), static_cast<Eigen::Index>(offset), row, row);
+  }
+  const Eigen::MatrixXd& joint() const { return joint_; }
   double update(const Eigen::VectorXd& dx) override {
     double worst = 0.0;
     for (std::size_t s = 0; s < st_.size(); ++s) {
@@ -111,6 +129,7 @@ class StationCoordinates final : public Parametrization {
   const PodOptions& opt_;
   std::vector<NetworkStation>& st_;
   std::vector<int> idx_;
+  Eigen::MatrixXd joint_;
 };
 
 // --- troposphere: ZWD nodes (piecewise linear) and N/E gradients per station ---------------
@@ -292,10 +311,11 @@ class Orbits final : public Parametrization {
       for (int a = 0; a < 6; ++a) v.push_back(static_cast<std::size_t>(i0 + a));
     return v;
   }
-  void storeSigmas(const Eigen::VectorXd& sigma) override {
+  void storeCovariance(const Eigen::MatrixXd& cov, std::size_t offset) override {
     for (const auto& [prn, i0] : idx_) {
       NetworkSatellite& s = orbits_.satellites().at(prn);
-      s.x0Sigma = sigma.segment<6>(i0);
+      for (int a = 0; a < 6; ++a, ++offset)
+        s.x0Sigma(a) = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(offset), static_cast<Eigen::Index>(offset))));
     }
   }
 
@@ -413,8 +433,14 @@ NetworkSolveStats NetworkNormals::solveOnce(bool withSigmas) {
     for (const auto& f : families_)
       for (std::size_t i : f->sigmaIndices()) so.covarianceOf.push_back(i);
   const estim::SparseSolution sol = ne.solve(so);
-  if (withSigmas)
-    for (const auto& f : families_) f->storeSigmas(sol.sigma);
+  if (withSigmas) {
+    std::size_t offset = 0;
+    for (const auto& f : families_) {
+      f->storeCovariance(sol.covariance, offset);
+      offset += f->sigmaIndices().size();
+    }
+    stationCovariance_ = static_cast<const StationCoordinates&>(*families_[0]).joint();
+  }
   NetworkSolveStats stats;
   stats.sigma0 = sol.sigma0;
   stats.observations = sol.observations;

@@ -22,6 +22,7 @@ namespace michi::pod::detail {
 struct NetworkStation {
   std::unique_ptr<PreparedStation> prepared;
   PppResult report;                 // statistics, position, ZTD, warnings (PPP's layout)
+  int covarianceRow = -1;           // its X row in the coordinates' joint covariance
   std::vector<std::size_t> grid;    // local epoch -> network epoch
   bool fiducial = false;            // a priori from the SINEX: in the datum
   std::string name() const { return report.station.substr(0, 4); }
@@ -47,10 +48,14 @@ class Parametrization {
   virtual void constrain(estim::SparseNormalEquations& ne) const { (void)ne; }
   // Applies the corrections; returns the largest position-like correction (m), 0 if none.
   virtual double update(const Eigen::VectorXd& dx) = 0;
-  // Parameters whose formal sigma the family reports, and the hook that takes them
-  // (sigma[i]: sqrt of the covariance diagonal, NaN where not computed).
+  // Parameters whose formal covariance the family reports, and the hook that takes it: cov is
+  // the covariance of every family's sigmaIndices() in family order, this family's rows from
+  // offset on.
   virtual std::vector<std::size_t> sigmaIndices() const { return {}; }
-  virtual void storeSigmas(const Eigen::VectorXd& sigma) { (void)sigma; }
+  virtual void storeCovariance(const Eigen::MatrixXd& cov, std::size_t offset) {
+    (void)cov;
+    (void)offset;
+  }
 };
 
 struct NetworkSolveStats {
@@ -68,6 +73,9 @@ class NetworkNormals {
   // corrections to the stations and orbits.
   // withSigmas: also the formal sigmas of the families' reported parameters.
   NetworkSolveStats solveOnce(bool withSigmas = false);
+  // The joint covariance (m^2) of the used stations' X Y Z (rows: NetworkStation::covarianceRow)
+  // of the last solution with sigmas.
+  const Eigen::MatrixXd& stationCovariance() const { return stationCovariance_; }
 
  private:
   void addEpochs(estim::SparseNormalEquations& ne, std::vector<std::vector<int>>& clockOf);
@@ -75,6 +83,7 @@ class NetworkNormals {
   std::vector<NetworkStation>& stations_;
   NetworkOrbits& orbits_;
   std::vector<std::unique_ptr<Parametrization>> families_;
+  Eigen::MatrixXd stationCovariance_;
 };
 
 }  // namespace michi::pod::detail

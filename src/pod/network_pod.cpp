@@ -21,6 +21,7 @@
 #include "io/ngs_antenna.hpp"
 #include "io/blq.hpp"
 #include "io/sinex.hpp"
+#include "io/sinex_writer.hpp"
 #include "obs/gnss_signals.hpp"
 #include "pod/network_normals.hpp"
 #include "pod/network_orbits.hpp"
@@ -250,8 +251,9 @@ void modelStations(const PodOptions& opt, const NetworkOrbits& orbits,
 
 // Gauss-Newton iterations until the corrections are below convergence_m, then screening rounds
 // (PPP's per-station rule on the converged linearisation) until none is rejected.
-void iterate(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
-             std::vector<NetworkStation>& stations, PodResult& res, StepTimer& step) {
+// Returns the joint covariance of the station coordinates of the last solution.
+Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
+                        std::vector<NetworkStation>& stations, PodResult& res, StepTimer& step) {
   detail::NetworkNormals normals(opt, stations, orbits);
   bool converged = false;
   int rounds = 0;
@@ -290,6 +292,7 @@ void iterate(const PodOptions& opt, NetworkOrbits& orbits, const force::Environm
   step.count("screening rounds", rounds);
   step.count("observations", static_cast<double>(res.observations));
   step.count("parameters", static_cast<double>(res.parameters));
+  return normals.stationCovariance();
 }
 
 // Per-station and per-satellite statistics of the final residuals.
@@ -437,6 +440,57 @@ io::RinexClockData clockProduct(const PodOptions& opt, const NetworkOrbits& orbi
   return c;
 }
 
+// The station coordinates with their covariance (SINEX 2.02): estimate, a priori (SINEX or
+// RINEX header, with the sigma of its constraint), the joint covariance of the last solution.
+io::SinexSolutionOut sinexProduct(const PodOptions& opt, const std::vector<NetworkStation>& stations,
+                                  const Eigen::MatrixXd& cov, const PodResult& res,
+                                  const time::Epoch& created) {
+  io::SinexSolutionOut s;
+  s.agency = opt.centre;
+  s.created = created;
+  s.dataStart = res.start;
+  s.dataEnd = res.end;
+  s.referenceEpoch = res.start + 0.5 * (res.end - res.start);
+  s.reference = {{"DESCRIPTION", "michi network POD"}, {"SOFTWARE", "michi pod"}};
+  s.comments = {fmt::format("Datum: {} on the stations with SINEX a priori coordinates", opt.datum),
+                "Undifferenced ionosphere-free code and phase, float ambiguities"};
+  s.statistics = {{"NUMBER OF OBSERVATIONS", static_cast<double>(res.observations), true},
+                  {"NUMBER OF UNKNOWNS", static_cast<double>(res.parameters + res.epochParameters), true},
+                  {"VARIANCE FACTOR", res.sigma0 * res.sigma0, false}};
+  std::vector<int> rows;
+  for (const auto& ns : stations) {
+    if (ns.covarianceRow < 0) continue;
+    const auto& p = *ns.prepared;
+    io::SinexStationOut o;
+    o.code = ns.name();
+    o.description = p.header.markerName.substr(0, 22);
+    const frames::Geodetic g = frames::ecefToGeodetic(p.state.position);
+    o.lon_deg = g.lon_rad * 180.0 / M_PI;
+    if (o.lon_deg < 0) o.lon_deg += 360.0;
+    o.lat_deg = g.lat_rad * 180.0 / M_PI;
+    o.height_m = g.h_m;
+    o.receiverType = p.header.receiverType.substr(0, 20);
+    o.antennaType = p.header.antennaType.substr(0, 20);
+    const Eigen::Vector3d& hen = p.header.antennaDeltaHEN_m;
+    o.eccentricity_m = Eigen::Vector3d(hen(0), hen(2), hen(1));  // UNE
+    o.position_m = p.state.position;
+    o.apriori_m = p.apriori;
+    const double sig = (opt.datum == "fiducial" && ns.fiducial) ? opt.datumSigma_m : opt.looseSigma_m;
+    o.aprioriSigma_m = Eigen::Vector3d::Constant(sig);
+    o.constraint = (opt.datum == "fiducial" && ns.fiducial) ? '1' : '2';
+    s.stations.push_back(o);
+    rows.push_back(ns.covarianceRow);
+  }
+  if (static_cast<Eigen::Index>(3 * rows.size()) == cov.rows()) {
+    s.covariance.resize(cov.rows(), cov.cols());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      for (std::size_t j = 0; j < rows.size(); ++j)
+        s.covariance.block<3, 3>(3 * static_cast<Eigen::Index>(i), 3 * static_cast<Eigen::Index>(j)) =
+            cov.block<3, 3>(rows[i], rows[j]);
+  }
+  return s;
+}
+
 }  // namespace
 
 PodOptions PodOptions::fromConfig(const Config& root) {
@@ -511,9 +565,10 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     stations = prepareStations(files, o, tables, in, orbits, env, res, step);
     if (stations.empty()) throw Error("pod: no usable station");
   }
+  Eigen::MatrixXd stationCov;
   {
     StepTimer step(res, "iterations", progress);
-    iterate(o, orbits, env, stations, res, step);
+    stationCov = iterate(o, orbits, env, stations, res, step);
   }
   {
     StepTimer step(res, "products", progress);
@@ -526,6 +581,8 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     res.clockFile = dir / productName(o, year, doy, fmt::format("{:02d}M", static_cast<int>(grid.interval_s / 60)), "CLK", "CLK");
     io::writeSp3(res.sp3File, res.orbits, scales);
     io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
+    res.sinexFile = dir / productName(o, year, doy, "01D", "SOL", "SNX");
+    io::writeSinex(res.sinexFile, sinexProduct(o, stations, stationCov, res, res.end));
     step.count("satellites", static_cast<double>(res.orbits.header.satellites.size()));
   }
   res.peakRss_MB = peakRssMb();

@@ -110,7 +110,7 @@ struct PodResult {
   double phaseRms_m = 0.0, codeRms_m = 0.0;
   io::Sp3Data orbits;                // the product, ITRF, 5 min
   io::RinexClockData clocks;         // satellites and stations
-  std::filesystem::path sp3File, clockFile, jsonFile;
+  std::filesystem::path sp3File, clockFile, sinexFile, jsonFile;
   double peakRss_MB = 0.0;
 };
 
