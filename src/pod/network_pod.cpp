@@ -222,6 +222,15 @@ std::vector<NetworkStation> prepareStations(const std::vector<std::filesystem::p
     step.say(fmt::format("  station {} ({}/{}){}", stationOfFile(files[i]), ++done, files.size(),
                          errors[i].empty() ? "" : ": left out: " + errors[i]));
   });
+  // The same station (4-character marker name) in two files: the first is used.
+  std::map<std::string, std::size_t> firstOf;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!all[i].prepared) continue;
+    const auto [it, inserted] = firstOf.emplace(all[i].name(), i);
+    if (inserted) continue;
+    errors[i] = fmt::format("station {} is already given by {}", all[i].name(), files[it->second].filename().string());
+    all[i].prepared.reset();
+  }
   std::vector<NetworkStation> out;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (!all[i].prepared) {
@@ -577,8 +586,11 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     res.clocks = clockProduct(o, orbits, stations);
     const std::filesystem::path dir = in.out / "products";
     std::filesystem::create_directories(dir);
-    res.sp3File = dir / productName(o, year, doy, fmt::format("{:02d}M", static_cast<int>(grid.interval_s / 60)), "ORB", "SP3");
-    res.clockFile = dir / productName(o, year, doy, fmt::format("{:02d}M", static_cast<int>(grid.interval_s / 60)), "CLK", "CLK");
+    // The sampling code of the long name: "05M", "30S" (IGS guidelines).
+    const int iv = static_cast<int>(std::lround(grid.interval_s));
+    const std::string smp = iv % 60 == 0 ? fmt::format("{:02d}M", iv / 60) : fmt::format("{:02d}S", iv);
+    res.sp3File = dir / productName(o, year, doy, smp, "ORB", "SP3");
+    res.clockFile = dir / productName(o, year, doy, smp, "CLK", "CLK");
     io::writeSp3(res.sp3File, res.orbits, scales);
     io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
     res.sinexFile = dir / productName(o, year, doy, "01D", "SOL", "SNX");

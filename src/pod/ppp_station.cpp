@@ -317,6 +317,12 @@ PreparedStation readStation(const std::filesystem::path& observations, const Ppp
   for (char s : opt.systems) ro.systems.insert(s);
   const io::RinexObsData data = io::readRinexObs(observations, scales, ro);
   PreparedStation st;
+  res.station = data.header.markerName;
+  // Corrupt records are skipped by the lenient reader: say how many, and where the first is.
+  if (!data.problems.empty())
+    rep.warn(fmt::format("{} corrupt record(s) skipped, the first at {}:{}: {}", data.problems.size(),
+                         observations.filename().string(), data.problems.front().line,
+                         data.problems.front().message));
   st.header = data.header;
   st.name = data.header.markerName;
   res.station = data.header.markerName;

@@ -37,14 +37,15 @@ double median(std::vector<double> v) {
 
 std::string data(const char* rel) { return michi::test::dataFile(rel).string(); }
 
-// A copy of a RINEX file cut in the middle of an epoch's records, with one record garbled.
-void corruptCopy(const std::filesystem::path& from, const std::filesystem::path& to) {
+// A copy of a RINEX file (about 2900 lines) with line `bad` garbled and cut after line `cut`.
+void corruptCopy(const std::filesystem::path& from, const std::filesystem::path& to, int bad,
+                 int cut) {
   std::ifstream in(from);
   std::ofstream out(to);
   std::string line;
   int n = 0;
-  while (std::getline(in, line) && n < 4000) {
-    if (++n == 3000) line = "G05  this is not a number";
+  while (std::getline(in, line) && n < cut) {
+    if (++n == bad) line = "G05  this is not a number";
     out << line << "\n";
   }
 }
@@ -66,9 +67,16 @@ TEST(CliPod, SimulatedNetworkAgainstTruth) {
       " --sites BADG,BSHM,CORD,HOB2,IRKM,LHAZ,POLV,SAVO,SUTH,TLSE,TOW2,USN7,ZECK --day 2016-044"
       " --interval 300 --systems G --out " + (dir / "sim").string());
   ASSERT_EQ(sim.status, 0) << sim.out;
-  // One more station, corrupt: a copy of TLSE under another name, broken at line 3000.
+  // Three more files: a copy of TLSE under another name with its first line broken (unreadable:
+  // reported with its file and line, left out); a copy of SUTH under another name (the same
+  // MARKER NAME twice: the second is left out, named); POLV with one record garbled and cut in
+  // an epoch (the bad records are skipped and counted in its warnings, the station is used).
   const auto obs = dir / "sim" / "obs";
-  corruptCopy(obs / "TLSE00XXX_S_20160440000_01D_05M_MO.rnx", obs / "XXXX00XXX_S_20160440000_01D_05M_MO.rnx");
+  corruptCopy(obs / "TLSE00XXX_S_20160440000_01D_05M_MO.rnx", obs / "XXXX00XXX_S_20160440000_01D_05M_MO.rnx", 1, 1000000);
+  const auto polv = obs / "POLV00XXX_S_20160440000_01D_05M_MO.rnx";
+  std::filesystem::rename(polv, dir / "polv.rnx");
+  corruptCopy(dir / "polv.rnx", polv, 1500, 2000);
+  corruptCopy(obs / "SUTH00XXX_S_20160440000_01D_05M_MO.rnx", obs / "YYYY00XXX_S_20160440000_01D_05M_MO.rnx", 0, 1000000);
   const auto pod = michi::test::runMichi(
       "pod --day 2016-044 --obs " + obs.string() + " --apriori " + data(kPrev) + " --stations " +
       data(kSinex) + " --systems G --reference-sp3 " + data(kDay) + " --reference-clk " +
@@ -81,9 +89,18 @@ TEST(CliPod, SimulatedNetworkAgainstTruth) {
     if (s["station"] == "XXXX") {
       EXPECT_FALSE(s["used"].get<bool>());
       EXPECT_NE(s["reason"].get<std::string>().find("XXXX00XXX_S_20160440000_01D_05M_MO.rnx"), std::string::npos) << s["reason"];
-      EXPECT_NE(s["reason"].get<std::string>().find("3000"), std::string::npos) << s["reason"];
+      EXPECT_NE(s["reason"].get<std::string>().find("RINEX VERSION / TYPE"), std::string::npos) << s["reason"];
+    } else if (s["station"] == "YYYY") {
+      EXPECT_FALSE(s["used"].get<bool>());
+      EXPECT_NE(s["reason"].get<std::string>().find("SUTH"), std::string::npos) << s["reason"];
     } else {
       used += s["used"].get<bool>();
+      if (s["station"] == "POLV") {
+        bool warned = false;
+        for (const auto& w : s["warnings"])
+          warned = warned || w.get<std::string>().find("POLV00XXX_S_20160440000_01D_05M_MO.rnx:1500") != std::string::npos;
+        EXPECT_TRUE(warned) << s["warnings"];
+      }
       // The a priori is the SINEX, i.e. the truth: the estimate's difference is its error.
       const auto& d = s["difference_to_apriori_m"];
       const double e = std::hypot(d["east"].get<double>(), d["north"].get<double>(), d["up"].get<double>());
