@@ -239,6 +239,21 @@ class StationBiases final : public Parametrization {
       gv.push_back(1.0);
     }
   }
+  // Datum of the ISBs: shifting every QZSS satellite clock against every station's ISB (code)
+  // and QZSS ambiguities (phase) leaves the observations unchanged, so the ISBs sum to zero
+  // (the QZSS clocks are then in the network's mean GPS-QZSS offset).
+  void constrain(estim::SparseNormalEquations& ne) const override {
+    std::vector<int> gi;
+    std::vector<double> gv;
+    double l = 0.0;
+    for (std::size_t s = 0; s < st_.size(); ++s)
+      if (isb_[s] >= 0) {
+        gi.push_back(isb_[s]);
+        gv.push_back(1.0);
+        l -= st_[s].prepared->state.isb_m;
+      }
+    if (!gi.empty()) ne.add(gi, gv, l, 1.0e6);
+  }
   double update(const Eigen::VectorXd& dx) override {
     for (std::size_t s = 0; s < st_.size(); ++s) {
       State& st = st_[s].prepared->state;
@@ -444,7 +459,7 @@ NetworkSolveStats NetworkNormals::solveOnce(bool withSigmas) {
   NetworkSolveStats stats;
   stats.sigma0 = sol.sigma0;
   stats.observations = sol.observations;
-  stats.parameters = sol.parameters;
+  stats.parameters = ps.size();  // global; the epoch parameters are counted apart
   stats.epochParameters = sol.parameters - ps.size();
   stats.maxStation_m = families_[0]->update(sol.dx);
   for (std::size_t f = 1; f < families_.size(); ++f) {

@@ -60,7 +60,9 @@ class Parametrization {
 
 struct NetworkSolveStats {
   double sigma0 = 0.0;
-  std::size_t observations = 0, parameters = 0, epochParameters = 0;
+  std::size_t observations = 0;
+  std::size_t parameters = 0;       // global parameters
+  std::size_t epochParameters = 0;  // estimated epoch parameters (clocks), pre-eliminated
   double maxOrbit_m = 0.0, maxStation_m = 0.0;
 };
 
