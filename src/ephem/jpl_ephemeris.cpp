@@ -175,6 +175,25 @@ BodyState JplEphemeris::state(Body body, double jd1, double jd2) const {
   return {s.p * 1000.0, s.v * (1000.0 / kSecondsPerDay)};
 }
 
+JplEphemeris::ThirdBodies JplEphemeris::thirdBodies(double jd1, double jd2) const {
+  const Where w = locate(jd1, jd2);
+  // The position sums of evaluate<true> are those of evaluate<false>: one EMB and one Moon
+  // evaluation serve the four bodies, with geocentric()'s arithmetic.
+  const Sample moon = evaluate<true>(JplSeries::Moon, w);
+  const Sample emb = evaluate<true>(JplSeries::EarthMoonBarycenter, w);
+  const Sample sun = evaluate<true>(JplSeries::Sun, w);
+  const Sample venus = evaluate<false>(JplSeries::Venus, w);
+  const Sample jupiter = evaluate<false>(JplSeries::Jupiter, w);
+  constexpr double kV = 1000.0 / kSecondsPerDay;
+  ThirdBodies out;
+  out.sun = {((sun.p - emb.p) + moon.p * moonToEarth_) * 1000.0,
+             ((sun.v - emb.v) + moon.v * moonToEarth_) * kV};
+  out.moon = {moon.p * 1000.0, moon.v * kV};
+  out.venus = ((venus.p - emb.p) + moon.p * moonToEarth_) * 1000.0;
+  out.jupiter = ((jupiter.p - emb.p) + moon.p * moonToEarth_) * 1000.0;
+  return out;
+}
+
 SunMoon JplEphemeris::sunAndMoon(double jd1, double jd2) const {
   const Where w = locate(jd1, jd2);
   const Sample moon = evaluate<false>(JplSeries::Moon, w);

@@ -49,6 +49,14 @@ class JplEphemeris {
   BodyState state(Body body, const time::Epoch& e, const time::TimeScales& ts) const;
   // Geocentric Sun and Moon together (the usual third bodies), sharing the Moon series.
   SunMoon sunAndMoon(double jd1, double jd2 = 0.0) const;
+  // Geocentric Sun and Moon states and Venus and Jupiter positions at one date (what
+  // force::Environment holds): 6 series evaluations instead of the 10 of two state() and two
+  // position() calls, the same numbers bit for bit.
+  struct ThirdBodies {
+    BodyState sun, moon;
+    Eigen::Vector3d venus, jupiter;
+  };
+  ThirdBodies thirdBodies(double jd1, double jd2 = 0.0) const;
   // Relative to the solar-system barycentre (Moon and Earth included), as in JPL's testpo files.
   BodyState barycentricState(Body body, double jd1, double jd2 = 0.0) const;
 

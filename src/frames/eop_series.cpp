@@ -93,7 +93,21 @@ EopSeries::EopSeries(io::EopData data, std::shared_ptr<const time::LeapSeconds> 
 std::optional<std::array<double, 3>> EopSeries::interpolate(const Track& track, double t) const {
   const auto n = static_cast<std::ptrdiff_t>(track.t.size());
   const std::ptrdiff_t half = options_.interpolationPoints / 2;
-  std::ptrdiff_t i = std::upper_bound(track.t.begin(), track.t.end(), t) - track.t.begin() - 1;
+  // The last node <= t. Rows are (nearly always) daily: try the index that a uniform spacing
+  // gives and its neighbours first (the binary search over ~19000 rows was a visible part of
+  // every Environment); the answer is that of upper_bound either way.
+  std::ptrdiff_t i = -1;
+  if (n >= 2 && t >= track.t.front() && t < track.t.back()) {
+    const double spacing = (track.t.back() - track.t.front()) / static_cast<double>(n - 1);
+    const auto g = std::clamp<std::ptrdiff_t>(
+        static_cast<std::ptrdiff_t>((t - track.t.front()) / spacing), 0, n - 2);
+    for (std::ptrdiff_t c = std::max<std::ptrdiff_t>(0, g - 1); c <= std::min(n - 2, g + 1); ++c)
+      if (track.t[c] <= t && t < track.t[c + 1]) {
+        i = c;
+        break;
+      }
+  }
+  if (i < 0) i = std::upper_bound(track.t.begin(), track.t.end(), t) - track.t.begin() - 1;
   // At a node near the end, bracket it from the left: [t(i-1), t(i)] has one more node after it.
   if (i >= 1 && i + half >= n && t == track.t[i]) --i;
   if (i < 0 || i - half + 1 < 0 || i + half >= n) return std::nullopt;
@@ -146,11 +160,15 @@ EopValues EopSeries::interpolated(const time::Epoch& e) const {
   return v;
 }
 
+SubdailyEopCorrection EopSeries::subdaily(const time::Epoch& e, double ut1MinusTai_s) const {
+  if (!subdaily_) return {};
+  return subdaily_->at(tidalArguments(mjdOf(e, kTtMinusTai), mjdOf(e, ut1MinusTai_s)));
+}
+
 EopValues EopSeries::at(const time::Epoch& e) const {
   EopValues v = interpolated(e);
   if (!subdaily_) return v;
-  const TidalArguments a = tidalArguments(mjdOf(e, kTtMinusTai), mjdOf(e, v.ut1MinusTai_s));
-  const SubdailyEopCorrection c = subdaily_->at(a);
+  const SubdailyEopCorrection c = subdaily(e, v.ut1MinusTai_s);
   v.xp_rad += c.xp_rad;
   v.yp_rad += c.yp_rad;
   v.ut1MinusTai_s += c.ut1_s;

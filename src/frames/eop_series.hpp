@@ -49,6 +49,12 @@ class EopSeries {
   EopValues at(const time::Epoch& e) const;
   // Interpolated values only (what the daily series says).
   EopValues interpolated(const time::Epoch& e) const;
+  // The sub-daily variations alone at e, their tidal arguments formed with the UT1 given as
+  // ut1MinusTai_s (at() passes interpolated(e).ut1MinusTai_s): at(e) = interpolated(e) + this.
+  // Zero when both models are off. Smooth in e (periods >= 11.9 h): what the tables of
+  // force::EnvironmentProvider interpolate.
+  SubdailyEopCorrection subdaily(const time::Epoch& e, double ut1MinusTai_s) const;
+  bool hasSubdaily() const { return subdaily_ != nullptr; }
 
   // The first and last epochs at which at() answers (N/2 rows on each side).
   time::Epoch firstEpoch() const;

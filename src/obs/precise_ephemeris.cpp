@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -124,46 +125,57 @@ bool PreciseEphemeris::position(const std::string& sat, const time::Epoch& t,
   if (i > 0 && i < v.size() && v[i].t - v[i - 1].t > gap &&
       std::min(t - v[i - 1].t, v[i].t - t) > kSameEpoch_s)
     return false;  // t inside a gap
-  // The run of regular samples holding t: [a, b].
+  // The run of regular samples holding t: [a, b], searched at most n samples away from k: a
+  // run longer than that on a side changes neither the test below nor the clamped window (the
+  // window lies within k - n .. k + n), and a full search costs O(run) per call.
   const std::size_t k = i == 0 ? 0 : i - 1;
+  const std::size_t aMin = k > n ? k - n : 0, bMax = std::min(v.size() - 1, k + n);
   std::size_t a = k, b = k;
-  while (a > 0 && v[a].t - v[a - 1].t <= gap) --a;
-  while (b + 1 < v.size() && v[b + 1].t - v[b].t <= gap) ++b;
+  while (a > aMin && v[a].t - v[a - 1].t <= gap) --a;
+  while (b < bMax && v[b + 1].t - v[b].t <= gap) ++b;
   if (i > 0 && i < v.size() && v[i].t - v[i - 1].t > gap) {
     // t is (within kSameEpoch_s) on the sample after the gap: use that run.
     if (v[i].t - t <= kSameEpoch_s) {
       a = b = i;
-      while (b + 1 < v.size() && v[b + 1].t - v[b].t <= gap) ++b;
+      const std::size_t bMaxI = std::min(v.size() - 1, i + n);
+      while (b < bMaxI && v[b + 1].t - v[b].t <= gap) ++b;
     }
   }
   if (b - a + 1 < n) return false;
   // Centred window of n samples, shifted to stay inside the run.
   std::size_t start = i >= (n + 1) / 2 ? i - (n + 1) / 2 : 0;
   start = std::clamp(start, a, b + 1 - n);
-  // Lagrange basis on x = (t - t_start) / h: the nodes are the actual sample times.
-  std::vector<double> x(n);
+  // Lagrange basis on x = (t - t_start) / h: the nodes are the actual sample times. With the
+  // node polynomial w_j(x) = prod_{m != j} (x - x_m) (prefix and suffix products, and their
+  // derivatives by the product rule): L_j = w_j(x) / w_j(x_j), dL_j/dx = w_j'(x) / w_j(x_j),
+  // O(n) per basis function and exact at the nodes too (the former triple loop was O(n^3)).
+  constexpr std::size_t kMaxPoints = 32;  // on the stack up to 32 points (orbit order 31)
+  std::array<double, 5 * kMaxPoints> stack;
+  std::vector<double> heap;
+  double* x = stack.data();
+  if (n > kMaxPoints) heap.resize(5 * n), x = heap.data();
+  double *P = x + n, *dP = x + 2 * n, *S = x + 3 * n, *dS = x + 4 * n;
   for (std::size_t j = 0; j < n; ++j) x[j] = (v[start + j].t - v[start].t) / h;
   const double xt = (t - v[start].t) / h;
+  P[0] = 1.0, dP[0] = 0.0;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    P[j + 1] = P[j] * (xt - x[j]);
+    dP[j + 1] = dP[j] * (xt - x[j]) + P[j];
+  }
+  S[n - 1] = 1.0, dS[n - 1] = 0.0;  // S[j] = prod_{m > j}
+  for (std::size_t j = n - 1; j > 0; --j) {
+    S[j - 1] = S[j] * (xt - x[j]);
+    dS[j - 1] = dS[j] * (xt - x[j]) + S[j];
+  }
   const std::size_t c = start + n / 2;  // reference sample for the differences
   Eigen::Vector3d r = Eigen::Vector3d::Zero(), dr = Eigen::Vector3d::Zero();
   for (std::size_t j = 0; j < n; ++j) {
-    double l = 1.0;
+    double den = 1.0;
     for (std::size_t m = 0; m < n; ++m)
-      if (m != j) l *= (xt - x[m]) / (x[j] - x[m]);
+      if (m != j) den *= x[j] - x[m];
     const Eigen::Vector3d d = v[start + j].r - v[c].r;
-    r += l * d;
-    if (velocity) {
-      // dL_j/dx = sum_k 1/(x_j - x_k) prod_{m != j,k} (x - x_m)/(x_j - x_m): also at a node.
-      double dl = 0.0;
-      for (std::size_t kk = 0; kk < n; ++kk) {
-        if (kk == j) continue;
-        double p = 1.0 / (x[j] - x[kk]);
-        for (std::size_t m = 0; m < n; ++m)
-          if (m != j && m != kk) p *= (xt - x[m]) / (x[j] - x[m]);
-        dl += p;
-      }
-      dr += dl * d;
-    }
+    r += (P[j] * S[j] / den) * d;
+    if (velocity) dr += ((dP[j] * S[j] + P[j] * dS[j]) / den) * d;
   }
   itrs_m = v[c].r + r;  // sum of L_j is 1: differences keep the digits of the 26000 km
   if (velocity) *velocity = dr / h;

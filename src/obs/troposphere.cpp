@@ -255,35 +255,57 @@ GptResult gpt(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m)
   return r;
 }
 
-GmfResult gmf(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m,
-              double elevation_rad) {
+GmfCoefficients gmfCoefficients(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m) {
   const Harmonics h = harmonics(lat_rad, lon_rad);
   const double doy = dayArgument(mjd);
   const double annual = std::cos(kTwoPi * doy / 365.25);
-  const double ah =
-      1e-5 * (synthesis(h, kGmfAhMean, kGmfBhMean) + annual * synthesis(h, kGmfAhAmp, kGmfBhAmp));
-  const double aw =
-      1e-5 * (synthesis(h, kGmfAwMean, kGmfBwMean) + annual * synthesis(h, kGmfAwAmp, kGmfBwAmp));
+  GmfCoefficients c;
+  c.ah = 1e-5 * (synthesis(h, kGmfAhMean, kGmfBhMean) + annual * synthesis(h, kGmfAhAmp, kGmfBhAmp));
+  c.aw = 1e-5 * (synthesis(h, kGmfAwMean, kGmfBwMean) + annual * synthesis(h, kGmfAwAmp, kGmfBwAmp));
   // Hydrostatic b and c (GMF.F): c depends on latitude and season, with a half-year phase shift
   // and other constants in the southern hemisphere (the harmonics' annual term has none).
-  constexpr double bh = 0.0029, c0h = 0.062;
+  constexpr double c0h = 0.062;
   double psi = 0.0, c10h = 0.001, c11h = 0.005;
   if (lat_rad < 0.0) {
     psi = M_PI;
     c10h = 0.002;
     c11h = 0.007;
   }
-  const double ch = c0h + ((std::cos(kTwoPi * doy / 365.25 + psi) + 1.0) * c11h / 2.0 + c10h) *
-                              (1.0 - std::cos(lat_rad));
+  c.ch = c0h + ((std::cos(kTwoPi * doy / 365.25 + psi) + 1.0) * c11h / 2.0 + c10h) *
+                   (1.0 - std::cos(lat_rad));
+  c.hEllipsoidal_m = hEllipsoidal_m;
+  return c;
+}
+
+GmfResult gmfMapping(const GmfCoefficients& c, double elevation_rad) {
+  constexpr double bh = 0.0029;
   const double sinE = std::sin(elevation_rad);
   GmfResult r;
-  r.hydrostatic = continuedFraction(sinE, ah, bh, ch);
+  r.hydrostatic = continuedFraction(sinE, c.ah, bh, c.ch);
   // Niell (1996) height correction of the hydrostatic mapping function, per km of height.
   const double dmdh = 1.0 / sinE - continuedFraction(sinE, 2.53e-5, 5.49e-3, 1.14e-3);
-  r.hydrostatic += dmdh * hEllipsoidal_m / 1000.0;
+  r.hydrostatic += dmdh * c.hEllipsoidal_m / 1000.0;
   constexpr double bw = 0.00146, cw = 0.04391;
-  r.wet = continuedFraction(sinE, aw, bw, cw);
+  r.wet = continuedFraction(sinE, c.aw, bw, cw);
   return r;
+}
+
+GmfResult gmf(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m,
+              double elevation_rad) {
+  // One entry per thread: the satellites of an epoch share the station and the epoch, so the
+  // synthesis is done once per station-epoch; the result is that of gmfCoefficients itself.
+  struct Last {
+    double mjd, lat, lon, h;
+    GmfCoefficients c;
+    bool set = false;
+  };
+  thread_local Last last;
+  if (!last.set || last.mjd != mjd || last.lat != lat_rad || last.lon != lon_rad ||
+      last.h != hEllipsoidal_m) {
+    last = {mjd, lat_rad, lon_rad, hEllipsoidal_m,
+            gmfCoefficients(mjd, lat_rad, lon_rad, hEllipsoidal_m), true};
+  }
+  return gmfMapping(last.c, elevation_rad);
 }
 
 double saastamoinenZhd(double pressure_hPa, double lat_rad, double hEllipsoidal_m) {

@@ -29,6 +29,19 @@ struct GmfResult {
 GmfResult gmf(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m,
               double elevation_rad);
 
+// The same split in two: the coefficients of a station at an epoch (the degree-9 spherical
+// harmonic synthesis: 110 sin/cos and 4 x 55 products) and the continued fractions at one
+// elevation. gmf(mjd, lat, lon, h, e) == gmfMapping(gmfCoefficients(mjd, lat, lon, h), e)
+// bit for bit. For a caller with many elevations per station and epoch (the network POD); gmf()
+// itself keeps the coefficients of its last (mjd, lat, lon, h) per thread, so that the
+// satellites of one epoch pay the synthesis once.
+struct GmfCoefficients {
+  double ah = 0.0, ch = 0.0, aw = 0.0;  // b_h, b_w and c_w are constants
+  double hEllipsoidal_m = 0.0;
+};
+GmfCoefficients gmfCoefficients(double mjd, double lat_rad, double lon_rad, double hEllipsoidal_m);
+GmfResult gmfMapping(const GmfCoefficients& c, double elevation_rad);
+
 // Zenith hydrostatic delay (m), Saastamoinen (1972) in the Davis et al. (1985) form
 // (model-reference 5.3): ZHD = 0.0022768 P / (1 - 0.00266 cos 2phi - 0.28e-6 h).
 double saastamoinenZhd(double pressure_hPa, double lat_rad, double hEllipsoidal_m);

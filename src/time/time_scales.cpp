@@ -92,12 +92,15 @@ double TimeScales::offsetFromTai(const Epoch& e, TimeScale scale) const {
   if (e < uniform(first.mjd, 0.0) + static_cast<double>(first.taiMinusUtc))
     leap.taiMinusUtc(first.mjd - 1);  // throws OutOfSpanError: UTC before 1972
   leap.taiMinusUtc(taiDay);           // warns once past the table's expiry
-  int dat = first.taiMinusUtc;
-  for (const auto& entry : leap.entries()) {
-    if (uniform(entry.mjd, 0.0) + static_cast<double>(entry.taiMinusUtc) > e) break;
-    dat = entry.taiMinusUtc;
-  }
-  return -static_cast<double>(dat);
+  // The last entry in force at e, searched from the newest: epochs of the POD are after the
+  // last leap second, so this is one comparison instead of ~28 (this function is called for
+  // every Environment through EopSeries::interpolated). Entries are sorted by MJD with
+  // increasing start epochs, so the result is that of a forward search.
+  const auto& entries = leap.entries();
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it)
+    if (!(uniform(it->mjd, 0.0) + static_cast<double>(it->taiMinusUtc) > e))
+      return -static_cast<double>(it->taiMinusUtc);
+  return -static_cast<double>(first.taiMinusUtc);
 }
 
 Epoch TimeScales::fromCivil(const CivilTime& t, TimeScale scale) const {

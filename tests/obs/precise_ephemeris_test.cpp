@@ -161,6 +161,86 @@ TEST(PreciseEphemeris, VelocityIsTheDerivative) {
   EXPECT_LT(worst, 1e-7);
 }
 
+// The interpolator (prefix/suffix products, O(n) per basis function, window search bounded to
+// n samples) against the textbook form it replaced (triple loop over the same window), on the
+// real CODE orbit with a gap, at the ends and near the gap: positions equal to 1e-6 m and
+// velocities to 1e-8 m/s (measured 1.5e-7 m and 1.7e-9 m/s: rounding of differences of 1e7 m
+// times basis functions up to ~1e2 in the shifted windows of the ends).
+TEST(PreciseEphemeris, MatchesTheTextbookLagrangeForm) {
+  MICHI_REQUIRE_DATA(kCod);
+  io::Sp3Data d = cod();
+  for (std::size_t i = 100; i <= 102; ++i)
+    std::erase_if(d.epochs[i].records, [](const io::Sp3Record& r) { return r.sat == "G05"; });
+  const PreciseEphemeris pe({d}, {});
+  // The samples of G05 as the class keeps them.
+  std::vector<std::pair<time::Epoch, Eigen::Vector3d>> v;
+  for (const auto& e : d.epochs)
+    for (const auto& r : e.records)
+      if (r.sat == "G05" && r.position_m) v.emplace_back(e.time, toVector(*r.position_m));
+  const double h = 300.0;
+  const std::size_t n = 11;
+  // Textbook: centred window inside the run of regular samples, L_j and dL_j/dx by products.
+  auto reference = [&](const time::Epoch& t, Eigen::Vector3d& r, Eigen::Vector3d& dv) {
+    std::size_t i = 0;
+    while (i < v.size() && !(t < v[i].first)) ++i;
+    const std::size_t k = i == 0 ? 0 : i - 1;
+    std::size_t a = k, b = k;
+    while (a > 0 && v[a].first - v[a - 1].first <= 1.5 * h) --a;
+    while (b + 1 < v.size() && v[b + 1].first - v[b].first <= 1.5 * h) ++b;
+    std::size_t start = i >= (n + 1) / 2 ? i - (n + 1) / 2 : 0;
+    start = std::clamp(start, a, b + 1 - n);
+    std::vector<double> x(n);
+    for (std::size_t j = 0; j < n; ++j) x[j] = (v[start + j].first - v[start].first) / h;
+    const double xt = (t - v[start].first) / h;
+    const std::size_t c = start + n / 2;
+    r.setZero();
+    dv.setZero();
+    for (std::size_t j = 0; j < n; ++j) {
+      double l = 1.0, dl = 0.0;
+      for (std::size_t m = 0; m < n; ++m)
+        if (m != j) l *= (xt - x[m]) / (x[j] - x[m]);
+      for (std::size_t kk = 0; kk < n; ++kk) {
+        if (kk == j) continue;
+        double q = 1.0 / (x[j] - x[kk]);
+        for (std::size_t m = 0; m < n; ++m)
+          if (m != j && m != kk) q *= (xt - x[m]) / (x[j] - x[m]);
+        dl += q;
+      }
+      r += l * (v[start + j].second - v[c].second);
+      dv += dl * (v[start + j].second - v[c].second);
+    }
+    r += v[c].second;
+    dv /= h;
+  };
+  double worstR = 0.0, worstV = 0.0;
+  int compared = 0;
+  const auto t0 = d.epochs.front().time;
+  for (double s = -250.0; s < 86400.0 + 250.0; s += 97.3) {
+    const time::Epoch t = t0 + s;
+    Eigen::Vector3d r, vel, rr, vr;
+    if (!pe.position("G05", t, r, &vel)) continue;
+    reference(t, rr, vr);
+    worstR = std::max(worstR, (r - rr).norm());
+    worstV = std::max(worstV, (vel - vr).norm());
+    ++compared;
+  }
+  // At the samples themselves (a node of the window).
+  for (std::size_t i = 0; i < v.size(); i += 7) {
+    Eigen::Vector3d r, vel, rr, vr;
+    if (!pe.position("G05", v[i].first, r, &vel)) continue;
+    reference(v[i].first, rr, vr);
+    worstR = std::max(worstR, (r - rr).norm());
+    worstV = std::max(worstV, (vel - vr).norm());
+    EXPECT_LT((r - v[i].second).norm(), 1e-6);
+    ++compared;
+  }
+  std::printf("vs textbook Lagrange: %d epochs, worst position %.2e m, velocity %.2e m/s\n",
+              compared, worstR, worstV);
+  EXPECT_GT(compared, 850);
+  EXPECT_LT(worstR, 1e-6);
+  EXPECT_LT(worstV, 1e-8);
+}
+
 // Clocks of the GRG 30 s CLK file against the clocks of the GRG SP3 at its 15 min epochs.
 TEST(PreciseEphemeris, GrgClkAgreesWithGrgSp3Clocks) {
   MICHI_REQUIRE_DATA(kGrg177);

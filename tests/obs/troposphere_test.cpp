@@ -184,3 +184,22 @@ TEST(Troposphere, TablesMatchShippedFiles) {
 
 }  // namespace
 }  // namespace michi::obs
+
+namespace michi::obs {
+
+// The split API and gmf()'s per-thread cache give the very same numbers as the one-call form,
+// also when stations and epochs alternate (the cache must never answer for another key).
+TEST(Gmf, SplitAndCachedFormsAreBitIdentical) {
+  const double st[3][3] = {{0.9604, 0.1475, 30.0}, {-0.58, 2.6, 100.0}, {0.9604, 0.1475, 30.001}};
+  for (int k = 0; k < 60; ++k) {
+    const double* s = st[k % 3];
+    const double mjd = 59025.0 + 0.01 * (k / 6);
+    const double e = (5.0 + 1.4 * k) * M_PI / 180.0;
+    const GmfResult a = gmf(mjd, s[0], s[1], s[2], e);
+    const GmfResult b = gmfMapping(gmfCoefficients(mjd, s[0], s[1], s[2]), e);
+    EXPECT_EQ(a.hydrostatic, b.hydrostatic) << k;
+    EXPECT_EQ(a.wet, b.wet) << k;
+  }
+}
+
+}  // namespace michi::obs
