@@ -114,15 +114,16 @@ std::optional<std::array<double, 3>> EopSeries::interpolate(const Track& track, 
   // Lagrange polynomial through nodes lo..hi, abscissae in days from t (x = 0 at t).
   const std::ptrdiff_t lo = i - half + 1, hi = i + half;
   std::array<double, 3> out{0.0, 0.0, 0.0};
-  for (std::ptrdiff_t k = lo; k <= hi; ++k) {
-    double w = 1.0;
-    const double xk = (track.t[k] - t) / kDay;
-    for (std::ptrdiff_t j = lo; j <= hi; ++j)
-      if (j != k) {
-        const double xj = (track.t[j] - t) / kDay;
-        w *= (0.0 - xj) / (xk - xj);
-      }
-    for (std::size_t c = 0; c < 3; ++c) out[c] += w * track.v[k][c];
+  // w_k = prod_{j != k} (0 - x_j) / prod_{j != k} (x_k - x_j): one division per node.
+  std::array<double, 8> x{};
+  for (std::ptrdiff_t k = lo; k <= hi; ++k) x[k - lo] = (track.t[k] - t) / kDay;
+  const std::ptrdiff_t m = hi - lo + 1;
+  for (std::ptrdiff_t k = 0; k < m; ++k) {
+    double num = 1.0, den = 1.0;
+    for (std::ptrdiff_t j = 0; j < m; ++j)
+      if (j != k) num *= -x[j], den *= x[k] - x[j];
+    const double w = num / den;
+    for (std::size_t c = 0; c < 3; ++c) out[c] += w * track.v[lo + k][c];
   }
   return out;
 }

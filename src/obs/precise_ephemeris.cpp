@@ -167,12 +167,29 @@ bool PreciseEphemeris::position(const std::string& sat, const time::Epoch& t,
     S[j - 1] = S[j] * (xt - x[j]);
     dS[j - 1] = dS[j] * (xt - x[j]) + S[j];
   }
+  // w_j(x_j): for regular samples (x_j == j exactly, the usual case) a fixed table per n.
+  bool regular = true;
+  for (std::size_t j = 0; j < n; ++j) regular = regular && x[j] == static_cast<double>(j);
+  static const std::vector<std::vector<double>> kRegularDen = [] {
+    std::vector<std::vector<double>> t(kMaxPoints + 1);
+    for (std::size_t m = 1; m <= kMaxPoints; ++m) {
+      t[m].assign(m, 1.0);
+      for (std::size_t j = 0; j < m; ++j)
+        for (std::size_t q = 0; q < m; ++q)
+          if (q != j) t[m][j] *= static_cast<double>(j) - static_cast<double>(q);
+    }
+    return t;
+  }();
   const std::size_t c = start + n / 2;  // reference sample for the differences
   Eigen::Vector3d r = Eigen::Vector3d::Zero(), dr = Eigen::Vector3d::Zero();
   for (std::size_t j = 0; j < n; ++j) {
     double den = 1.0;
-    for (std::size_t m = 0; m < n; ++m)
-      if (m != j) den *= x[j] - x[m];
+    if (regular && n <= kMaxPoints) {
+      den = kRegularDen[n][j];
+    } else {
+      for (std::size_t m = 0; m < n; ++m)
+        if (m != j) den *= x[j] - x[m];
+    }
     const Eigen::Vector3d d = v[start + j].r - v[c].r;
     r += (P[j] * S[j] / den) * d;
     if (velocity) dr += ((dP[j] * S[j] + P[j] * dS[j]) / den) * d;

@@ -62,16 +62,24 @@ class TabulatedSeries {
     auto k = static_cast<std::size_t>(std::floor(t));
     k = std::min<std::size_t>(k, nodeCount_ - (kPoints - kBefore));  // e == end on a node edge
     const double u = t - static_cast<double>(k);
-    // Lagrange weights on the nodes -3..4 at u (in steps).
+    // Lagrange weights on the nodes -3..4 at u (in steps): w_j = prod_{m != j} (u - m) / d_j,
+    // the numerators from prefix and suffix products (O(n)), d_j = prod_{m != j} (j - m) fixed.
+    static constexpr std::array<double, kPoints> kDen = [] {
+      std::array<double, kPoints> d{};
+      for (int j = 0; j < kPoints; ++j) {
+        d[j] = 1.0;
+        for (int m = 0; m < kPoints; ++m)
+          if (m != j) d[j] *= static_cast<double>(j - m);
+      }
+      return d;
+    }();
+    std::array<double, kPoints> pre{}, suf{};
+    pre[0] = 1.0, suf[kPoints - 1] = 1.0;
+    for (int j = 1; j < kPoints; ++j) pre[j] = pre[j - 1] * (u - (j - 1 - kBefore));
+    for (int j = kPoints - 2; j >= 0; --j) suf[j] = suf[j + 1] * (u - (j + 1 - kBefore));
     Values out{};
     for (int j = 0; j < kPoints; ++j) {
-      double num = 1.0, den = 1.0;
-      for (int m = 0; m < kPoints; ++m) {
-        if (m == j) continue;
-        num *= u - (m - kBefore);
-        den *= static_cast<double>(j - m);
-      }
-      const double w = num / den;
+      const double w = pre[j] * suf[j] / kDen[j];
       const Values& v = node(k - kBefore + static_cast<std::size_t>(j));
       for (std::size_t c = 0; c < N; ++c) out[c] += w * v[c];
     }
