@@ -31,7 +31,7 @@ struct Environment {
 // Builds the Environment at any epoch of an arc. Thread-safe after construction (the tables
 // below fill themselves on first use, under std::call_once).
 //
-// at() is the fast path (~1.5 us instead of ~60 us: tests/bench/environment_bench.cpp,
+// at() is the fast path (1.0 us instead of 15 us: tests/bench/environment_bench.cpp,
 // docs/performance.md). It evaluates nothing that is smooth at the scale of minutes more than
 // once per table node (time/tabulated_series.hpp, 8-point Lagrange, relative error
 // <= 1.07e-3 (w h)^8 for a term of angular frequency w):
