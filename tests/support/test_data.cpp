@@ -1,5 +1,7 @@
 #include "support/test_data.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
 
 #include "core/paths.hpp"
@@ -18,7 +20,10 @@ std::filesystem::path testFile(const std::string& relative) {
 }
 
 std::filesystem::path tempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("michi-test-" + name);
+  // One folder per process: CTest runs the tests of one suite as separate processes in
+  // parallel, and a suite's shared set-up (e.g. SimulatedDay) must not delete another's files.
+  auto dir = std::filesystem::temp_directory_path() /
+             ("michi-test-" + name + "-" + std::to_string(static_cast<long>(getpid())));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
