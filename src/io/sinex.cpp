@@ -74,6 +74,25 @@ SiteFields siteFields(const LineReader& r, std::string_view line) {
   return s;
 }
 
+// One SOLUTION/ESTIMATE or SOLUTION/APRIORI line, split on whitespace:
+// INDEX TYPE CODE PT SOLN REF_EPOCH UNIT S VALUE STD_DEV (SINEX 2.02 section 2.3.12).
+SinexEstimate estimateLine(const LineReader& r, const std::vector<std::string_view>& f,
+                           const std::string& type, const char* valueName, const char* sigmaName) {
+  SinexEstimate e;
+  e.index = static_cast<int>(parseLong(r, f[0], "parameter index"));
+  e.type = type;
+  e.code = std::string(f[2]);
+  e.point = std::string(f[3]);
+  e.solution = std::string(f[4]);
+  if (auto t = epochField(r, f[5], "reference epoch")) e.referenceEpoch = *t;
+  e.unit = std::string(f[6]);
+  e.constraint = std::string(f[7]);
+  e.value = parseDouble(r, f[8], valueName);
+  e.sigma = parseDouble(r, f[9], sigmaName);
+  e.line = r.lineNumber();
+  return e;
+}
+
 SinexWindow window(const SiteFields& s) {
   SinexWindow w;
   if (s.from) w.from = *s.from, w.hasFrom = true;
@@ -225,19 +244,7 @@ SinexData parseSinex(std::string text, std::string name) {
         r.fail(fmt::format("SOLUTION/APRIORI line has {} fields, expected 10", f.size()));
       const std::string type = upper(f[1]);
       if (!(type.starts_with("STA") || type.starts_with("VEL"))) continue;
-      SinexEstimate e;
-      e.index = static_cast<int>(parseLong(r, f[0], "parameter index"));
-      e.type = type;
-      e.code = std::string(f[2]);
-      e.point = std::string(f[3]);
-      e.solution = std::string(f[4]);
-      if (auto t = epochField(r, f[5], "reference epoch")) e.referenceEpoch = *t;
-      e.unit = std::string(f[6]);
-      e.constraint = std::string(f[7]);
-      e.value = parseDouble(r, f[8], "a priori value");
-      e.sigma = parseDouble(r, f[9], "a priori standard deviation");
-      e.line = r.lineNumber();
-      d.apriori.push_back(std::move(e));
+      d.apriori.push_back(estimateLine(r, f, type, "a priori value", "a priori standard deviation"));
     } else if (block == "SOLUTION/ESTIMATE") {
       // INDEX TYPE CODE PT SOLN REF_EPOCH UNIT S VALUE STD_DEV (SINEX 2.02 section 2.3.12):
       // no field is blank in practice, so split on whitespace (this also reads 4-digit years).
@@ -250,18 +257,7 @@ SinexData parseSinex(std::string text, std::string name) {
         ++d.otherParameterCounts[type];
         continue;
       }
-      SinexEstimate e;
-      e.index = static_cast<int>(parseLong(r, f[0], "parameter index"));
-      e.type = type;
-      e.code = std::string(f[2]);
-      e.point = std::string(f[3]);
-      e.solution = std::string(f[4]);
-      if (auto t = epochField(r, f[5], "reference epoch")) e.referenceEpoch = *t;
-      e.unit = std::string(f[6]);
-      e.constraint = std::string(f[7]);
-      e.value = parseDouble(r, f[8], "estimated value");
-      e.sigma = parseDouble(r, f[9], "standard deviation");
-      e.line = r.lineNumber();
+      SinexEstimate e = estimateLine(r, f, type, "estimated value", "standard deviation");
       const auto key = std::make_tuple(e.code, e.point, e.solution);
       auto it = solutionIndex.find(key);
       if (it == solutionIndex.end()) {

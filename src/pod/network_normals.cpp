@@ -468,7 +468,12 @@ NetworkSolveStats NetworkNormals::solveOnce(bool withSigmas) {
   }
   // Epoch parameters: receiver clocks into the stations, satellite clocks into the orbits.
   std::map<std::string, std::size_t> stationOf;
-  for (std::size_t s = 0; s < stations_.size(); ++s) stationOf["rclk:" + stations_[s].name()] = s;
+  // Per station: network epoch -> its local epoch.
+  std::vector<std::map<std::size_t, std::size_t>> localOf(stations_.size());
+  for (std::size_t s = 0; s < stations_.size(); ++s) {
+    stationOf["rclk:" + stations_[s].name()] = s;
+    for (std::size_t e = 0; e < stations_[s].grid.size(); ++e) localOf[s][stations_[s].grid[e]] = e;
+  }
   for (std::size_t k = 0; k < blockOf.size(); ++k) {
     if (blockOf[k].empty()) continue;
     const std::size_t b = static_cast<std::size_t>(blockOf[k][0]);
@@ -478,10 +483,8 @@ NetworkSolveStats NetworkNormals::solveOnce(bool withSigmas) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (!est[i]) continue;
       if (names[i].rfind("rclk:", 0) == 0) {
-        NetworkStation& st = stations_[stationOf.at(names[i])];
-        // The station's local epoch of network epoch k.
-        const auto it = std::find(st.grid.begin(), st.grid.end(), k);
-        st.prepared->state.clock_m[static_cast<std::size_t>(it - st.grid.begin())] += x2(static_cast<Eigen::Index>(i));
+        const std::size_t s = stationOf.at(names[i]);
+        stations_[s].prepared->state.clock_m[localOf[s].at(k)] += x2(static_cast<Eigen::Index>(i));
       } else {
         NetworkSatellite& sv = orbits_.satellites().at(names[i].substr(5));
         sv.clock_m[k] += x2(static_cast<Eigen::Index>(i));

@@ -325,7 +325,6 @@ PreparedStation readStation(const std::filesystem::path& observations, const Ppp
                          data.problems.front().message));
   st.header = data.header;
   st.name = data.header.markerName;
-  res.station = data.header.markerName;
   res.receiverAntenna = data.header.antennaType;
   const obs::PreprocessingResult pre = preprocessObservations(data, opt, rep);
   res.preprocessing = pre.report.counts;
