@@ -131,10 +131,20 @@ pod:
   # ecom9, apriori+ecom5).
   srp_gps: ecom2
   srp_qzss: ecom2
-  # A priori constraints of estimated force-model parameters, "PATTERN=SIGMA" (as
-  # fit.parameter_sigmas), about the a priori fit's values. Default: the periodic ECOM2 terms at
-  # the paper's 0.3 nm/s^2 (2016-044 real network: GPS 22.9 cm against ESA, 34.2 cm free).
-  parameter_sigmas: ["ECOM2.D2*=3e-10", "ECOM2.B1*=3e-10", "ECOM2.D4*=3e-10"]
+  # A priori constraints of estimated force-model parameters, "[SATS:]PATTERN=SIGMA" (as
+  # fit.parameter_sigmas; SATS a glob of PRNs), about the values force_apriori names. Default:
+  # QZSS free (the paper's "seven ECOM parameters without a priori model"), the periodic ECOM2
+  # terms of GPS at the paper's 0.3 nm/s^2 (2016-044 real network: GPS 22.9 cm against ESA,
+  # 34.2 cm free).
+  parameter_sigmas: ["J*:ECOM2.*=0", "ECOM2.D2*=3e-10", "ECOM2.B1*=3e-10", "ECOM2.D4*=3e-10"]
+  # What the constraints pull to: model (the force model's a priori values, 0 for ECOM terms)
+  # or fit (the values fitted to the a priori orbit: only for a precise a priori such as the
+  # previous day's product; a broadcast or perturbed a priori distorts them).
+  force_apriori: model
+  # Estimate corrections to the a priori pole, pole rates and LOD (paper Table 5 "EOPs";
+  # UT1-UTC and the nutation stay a priori: the orbits take them up). Products: the SP3 in the
+  # ITRF of the estimated EOP and the IGS ERP file.
+  estimate_eop: true
   # Station datum over the stations with SINEX coordinates: nnr (no-net-rotation; the origin
   # from the orbit dynamics), nnt+nnr (minimum constraints), or fiducial (constrained to their
   # SINEX values).

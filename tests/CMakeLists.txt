@@ -40,7 +40,7 @@ michi_tests(sim michi_pod)
 file(GLOB app_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp")
 if(app_test_sources)
   add_executable(test_app ${app_test_sources})
-  target_link_libraries(test_app PRIVATE michi_testsupport GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(test_app PRIVATE michi_testsupport michi_io GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(test_app PRIVATE MICHI_EXE="$<TARGET_FILE:michi>")
   add_dependencies(test_app michi)
   gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60

@@ -82,7 +82,18 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["phase_rms_m"] = r.phaseRms_m;
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;
-  j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}, {"stations", r.sinexFile.string()}};
+  j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()},
+                   {"stations", r.sinexFile.string()}, {"eop", r.erpFile.string()}};
+  const auto& e = r.eop;
+  j["eop"] = {{"estimated", e.estimated},
+              {"corrections", {{"xp_mas", e.xp_mas}, {"yp_mas", e.yp_mas},
+                               {"xp_rate_mas_per_day", e.xpRate_masPerDay},
+                               {"yp_rate_mas_per_day", e.ypRate_masPerDay},
+                               {"lod_ms_per_day", e.lod_msPerDay}}},
+              {"sigmas", {{"xp_mas", e.xpSigma_mas}, {"yp_mas", e.ypSigma_mas},
+                          {"xp_rate_mas_per_day", e.xpRateSigma_masPerDay},
+                          {"yp_rate_mas_per_day", e.ypRateSigma_masPerDay},
+                          {"lod_ms_per_day", e.lodSigma_msPerDay}}}};
   j["steps"] = nlohmann::json::array();
   for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
   j["iterations"] = nlohmann::json::array();
@@ -170,8 +181,15 @@ void printSummary(const pod::PodResult& r) {
     sv.add({s.prn, s.block, s.used ? std::to_string(s.observations) : "left out: " + s.skip,
             s.used ? fmt::format("{:.2f}", 100 * s.phaseRms_m) : "", s.used ? fmt::format("{:.3f}", s.x0Correction_m) : ""});
   sv.print(std::cout);
-  std::cout << fmt::format("phase RMS {:.2f} cm, code RMS {:.3f} m; products: {} {}\n", 100 * r.phaseRms_m,
-                           r.codeRms_m, r.sp3File.string(), r.clockFile.string());
+  if (r.eop.estimated) {
+    const auto& e = r.eop;
+    std::cout << fmt::format("EOP corrections: xp {:+.3f} +- {:.3f} mas, yp {:+.3f} +- {:.3f} mas, "
+                             "rates {:+.3f} / {:+.3f} mas/day, LOD {:+.4f} +- {:.4f} ms/day\n",
+                             e.xp_mas, e.xpSigma_mas, e.yp_mas, e.ypSigma_mas, e.xpRate_masPerDay,
+                             e.ypRate_masPerDay, e.lod_msPerDay, e.lodSigma_msPerDay);
+  }
+  std::cout << fmt::format("phase RMS {:.2f} cm, code RMS {:.3f} m; products: {} {} {}\n", 100 * r.phaseRms_m,
+                           r.codeRms_m, r.sp3File.string(), r.clockFile.string(), r.erpFile.string());
 }
 
 // The day's products against a reference (issue 10 acceptance 0/1): orbits in R/A/C after a

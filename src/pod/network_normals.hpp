@@ -12,6 +12,7 @@
 
 #include "estim/parameters.hpp"
 #include "estim/sparse_normal_equations.hpp"
+#include "pod/network_eop.hpp"
 #include "pod/network_orbits.hpp"
 #include "pod/network_pod.hpp"
 #include "pod/ppp_station.hpp"
@@ -58,6 +59,10 @@ class Parametrization {
   }
 };
 
+// The EOP family (pod/network_eop.cpp): corrections accumulate in eop.
+std::unique_ptr<Parametrization> makeEarthOrientation(std::vector<NetworkStation>& stations,
+                                                      EopCorrection& eop);
+
 struct NetworkSolveStats {
   double sigma0 = 0.0;
   std::size_t observations = 0;
@@ -78,6 +83,8 @@ class NetworkNormals {
   // The joint covariance (m^2) of the used stations' X Y Z (rows: NetworkStation::covarianceRow)
   // of the last solution with sigmas.
   const Eigen::MatrixXd& stationCovariance() const { return stationCovariance_; }
+  // The EOP corrections (estimated = false when pod.estimate_eop is off).
+  const EopCorrection& eop() const { return eop_; }
 
  private:
   void addEpochs(estim::SparseNormalEquations& ne, std::vector<std::vector<int>>& clockOf);
@@ -86,6 +93,7 @@ class NetworkNormals {
   NetworkOrbits& orbits_;
   std::vector<std::unique_ptr<Parametrization>> families_;
   Eigen::MatrixXd stationCovariance_;
+  EopCorrection eop_;
 };
 
 }  // namespace michi::pod::detail

@@ -94,7 +94,7 @@ void NetworkOrbits::addSatellite(const std::string& prn, SatelliteDynamics aprio
                                  const std::vector<OrbitSample>& samples,
                                  const ClockSamples& clocks, SatelliteDynamics arcDynamics,
                                  const OrbitFitOptions& fit,
-                                 const std::vector<ParameterSigma>& sigmas) {
+                                 const std::vector<ParameterSigma>& sigmas, bool constrainToFit) {
   NetworkSatellite s;
   s.prn = prn;
   s.aprioriFit = fitOrbit(prn, samples, aprioriDynamics, env_, arcStart() - kMargin_s,
@@ -110,16 +110,23 @@ void NetworkOrbits::addSatellite(const std::string& prn, SatelliteDynamics aprio
     const auto& info = arcDynamics.info;
     s.x0 = orbit::InitialState{mid, st.position, st.velocity,
                                info.massKnown() ? info.mass_kg : 1000.0, prn};
-    // Force parameters: the fitted values of the a priori model where the names agree.
+    // Force parameters start from the fitted values of the a priori model where the names
+    // agree. Their constraints pull to the force model's own a priori values (0 for ECOM
+    // terms: paper Table 5 "constrained to a priori values"), unless constrainToFit: a fit
+    // to a broadcast or perturbed orbit (metre errors the dynamics cannot explain) distorts
+    // the periodic terms by tens of nm/s^2, and a constraint about them biases the orbit
+    // (simulated network: QZSS 19-44 cm). Only a precise a priori (the previous day's
+    // product) gives fitted values worth keeping.
     auto& fa = aprioriDynamics.forces;
     auto& fb = arcDynamics.forces;
     for (Eigen::Index i = 0; i < fb.parameterCount(); ++i) {
+      const double model = fb.parameter(i).value;
       for (Eigen::Index j = 0; j < fa.parameterCount(); ++j)
         if (fa.parameter(j).name == fb.parameter(i).name) fb.parameter(i).value = fa.parameter(j).value;
       if (!fb.parameter(i).estimated) continue;
       s.estimated.push_back(static_cast<std::size_t>(i));
-      s.forceApriori.push_back(fb.parameter(i).value);
-      s.forceSigma.push_back(constraintSigma(fb.parameter(i).name, sigmas));
+      s.forceApriori.push_back(constrainToFit ? fb.parameter(i).value : model);
+      s.forceSigma.push_back(constraintSigma(fb.parameter(i).name, sigmas, prn));
     }
   }
   s.dynamics = std::move(arcDynamics);

@@ -71,12 +71,13 @@ class NetworkOrbits final : public detail::SatelliteSource {
       : grid_(grid), env_(env), propagation_(propagation) {}
 
   // The a priori orbit and clock of sat: dynamics fitted to samples (GCRS) over their span and
-  // propagated over the arc; force parameters and sigmas from the fit's model and sigmas.
+  // propagated over the arc; force parameters start from the fit's values, their constraints
+  // (sigmas) pull to the model's a priori values, or to the fit's when constrainToFit.
   // A satellite whose fit fails is kept with skip set.
   void addSatellite(const std::string& prn, SatelliteDynamics aprioriDynamics,
                     const std::vector<OrbitSample>& samples, const ClockSamples& clocks,
                     SatelliteDynamics arcDynamics, const OrbitFitOptions& fit,
-                    const std::vector<ParameterSigma>& sigmas);
+                    const std::vector<ParameterSigma>& sigmas, bool constrainToFit = false);
 
   // Integrates every used satellite from its current x0 and parameters over the arc (2
   // threads); a failed propagation sets skip.

@@ -170,7 +170,8 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
       SatelliteDynamics ad = factory.make(prn, smp.front().epoch, orbits.arcEnd() + 600.0, srp);
       SatelliteDynamics bd = factory.make(prn, orbits.arcStart() - 600.0, orbits.arcEnd() + 600.0, srp);
       NetworkOrbits one(orbits.grid(), env, fit.propagation);
-      one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas);
+      one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas,
+                       opt.forceApriori == "fit");
       std::lock_guard<std::mutex> lock(m);
       orbits.satellites()[prn] = std::move(one.satellites().at(prn));
     } catch (const Error& e) {
@@ -301,6 +302,7 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
   step.count("screening rounds", rounds);
   step.count("observations", static_cast<double>(res.observations));
   step.count("parameters", static_cast<double>(res.parameters));
+  res.eop = normals.eop();
   return normals.stationCovariance();
 }
 
@@ -402,7 +404,11 @@ io::Sp3Data orbitProduct(const PodOptions& opt, const NetworkOrbits& orbits,
     const frames::EarthRotation rot(t, env.at(t).eop);
     for (const auto* s : used) {
       const orbit::State st = s->trajectory.at(t, false);
-      const frames::PositionVelocity pv = rot.toItrs(st.position, st.velocity);
+      frames::PositionVelocity pv = rot.toItrs(st.position, st.velocity);
+      if (res.eop.estimated) {  // the ITRS of the estimated EOP (pod/network_eop.hpp)
+        pv.velocity = res.eop.correctItrs(pv.position + pv.velocity, t) - res.eop.correctItrs(pv.position, t);
+        pv.position = res.eop.correctItrs(pv.position, t);
+      }
       io::Sp3Record rec;
       rec.sat = s->prn;
       rec.position_m = std::array<double, 3>{pv.position.x(), pv.position.y(), pv.position.z()};
@@ -516,6 +522,8 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.srpGps = p.getString("srp_gps");
   o.srpQzss = p.getString("srp_qzss");
   o.parameterSigmas = p.getStrings("parameter_sigmas");
+  o.forceApriori = p.getChoice("force_apriori", {"model", "fit"});
+  o.estimateEop = p.getBool("estimate_eop");
   o.datum = p.getChoice("datum", {"nnr", "nnt+nnr", "fiducial"});
   o.datumSigma_m = p.getDouble("datum_sigma_m");
   o.looseSigma_m = p.getDouble("loose_sigma_m");
@@ -595,6 +603,10 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
     res.sinexFile = dir / productName(o, year, doy, "01D", "SOL", "SNX");
     io::writeSinex(res.sinexFile, sinexProduct(o, stations, stationCov, res, res.end));
+    res.erpFile = dir / productName(o, year, doy, "01D", "ERP", "ERP");
+    io::writeIgsErp(res.erpFile, erpProduct(res.eop, env, static_cast<int>(stations.size()),
+                                            static_cast<int>(res.orbits.header.satellites.size()),
+                                            o.centre));
     step.count("satellites", static_cast<double>(res.orbits.header.satellites.size()));
   }
   res.peakRss_MB = peakRssMb();

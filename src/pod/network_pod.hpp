@@ -30,6 +30,7 @@
 #include "io/sp3.hpp"
 #include "io/rinex_clock.hpp"
 #include "pod/dynamics.hpp"
+#include "pod/network_eop.hpp"
 #include "pod/ppp.hpp"
 
 namespace michi::pod {
@@ -39,6 +40,8 @@ struct PodOptions {
   double arc_h = 24.0;            // arc length (24; 30 needs the neighbour days' RINEX)
   std::string srpGps = "ecom2", srpQzss = "ecom2";
   std::vector<std::string> parameterSigmas;  // "PATTERN=SIGMA" (pod/parameter_selection.hpp)
+  std::string forceApriori = "model";  // constraints pull to: "model" values or the a priori "fit"
+  bool estimateEop = true;        // pole, pole rates, LOD (pod/network_eop.hpp)
   std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
   double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
   double looseSigma_m = 10.0;     // other coordinates
@@ -110,6 +113,8 @@ struct PodResult {
   double phaseRms_m = 0.0, codeRms_m = 0.0;
   io::Sp3Data orbits;                // the product, ITRF, 5 min
   io::RinexClockData clocks;         // satellites and stations
+  EopCorrection eop;                 // estimated corrections to the a priori EOP
+  std::filesystem::path erpFile;
   std::filesystem::path sp3File, clockFile, sinexFile, jsonFile;
   double peakRss_MB = 0.0;
 };

@@ -141,7 +141,7 @@ OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& 
   for (std::size_t c = 0; c < design.columns.size(); ++c) {
     const Eigen::Index k = design.columns[c];
     apriori[c] = k < 3 ? x0.position(k) : k < 6 ? x0.velocity(k - 3) : dyn.forces.parameter(k - 6).value;
-    if (k >= 6) constraint[c] = constraintSigma(design.names[c], options.parameterSigmas);
+    if (k >= 6) constraint[c] = constraintSigma(design.names[c], options.parameterSigmas, sat);
   }
   std::vector<bool> rejected(samples.size(), false);
   double threshold = std::numeric_limits<double>::infinity();

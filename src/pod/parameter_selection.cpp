@@ -38,10 +38,17 @@ std::vector<ParameterSigma> parseParameterSigmas(const std::vector<std::string>&
   return out;
 }
 
-double constraintSigma(const std::string& name, const std::vector<ParameterSigma>& sigmas) {
-  for (const auto& s : sigmas)
-    if (matchesPattern(name, s.pattern))
-      return s.sigma > 0.0 && std::isfinite(s.sigma) ? s.sigma : 0.0;
+double constraintSigma(const std::string& name, const std::vector<ParameterSigma>& sigmas,
+                       const std::string& sat) {
+  for (const auto& s : sigmas) {
+    const auto colon = s.pattern.find(':');
+    const bool match =
+        colon == std::string::npos
+            ? matchesPattern(name, s.pattern)
+            : matchesPattern(sat, s.pattern.substr(0, colon)) &&
+                  matchesPattern(name, s.pattern.substr(colon + 1));
+    if (match) return s.sigma > 0.0 && std::isfinite(s.sigma) ? s.sigma : 0.0;
+  }
   return 0.0;
 }
 

@@ -36,6 +36,13 @@ TEST(ParameterSelection, PatternsAndSigmas) {
   EXPECT_DOUBLE_EQ(constraintSigma("ECOM.BC", s), 3e-10);
   EXPECT_DOUBLE_EQ(constraintSigma("xyz", s), 0.0);        // sigma 0: free
   EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.D0", s), 0.0);   // no match: free
+  // "SATS:PATTERN" items apply to the satellites whose PRN matches SATS only.
+  const auto q = parseParameterSigmas({"J*:ECOM2.*=0", "G0[1-3]:ECOM2.B1*=1e-10", "ECOM2.B1*=3e-10"});
+  EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.B1C", q, "J01"), 0.0);    // QZSS free
+  EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.B1C", q, "G02"), 1e-10);  // its own item first
+  EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.B1C", q, "G05"), 3e-10);  // the general item
+  EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.B1C", q), 3e-10);         // no satellite given
+  EXPECT_DOUBLE_EQ(constraintSigma("ECOM2.D0", q, "G02"), 0.0);
   EXPECT_THROW(parseParameterSigmas({"ECOM.*"}), Error);
   EXPECT_THROW(parseParameterSigmas({"ECOM.*=abc"}), Error);
   EXPECT_THROW(parseParameterSigmas({"=1"}), Error);
