@@ -119,10 +119,16 @@ void NetworkOrbits::addSatellite(const std::string& prn, SatelliteDynamics aprio
     // product) gives fitted values worth keeping.
     auto& fa = aprioriDynamics.forces;
     auto& fb = arcDynamics.forces;
+    // Empirical accelerations are pieces in time: the fit's are the arc's only when the fit
+    // covers the arc (a perturbed SP3 of the day, not the previous day's product).
+    const bool sameSpan = std::abs(samples.front().epoch - arcStart()) < 3600.0 &&
+                          std::abs(samples.back().epoch - arcEnd()) < 3600.0;
     for (Eigen::Index i = 0; i < fb.parameterCount(); ++i) {
       const double model = fb.parameter(i).value;
+      const bool piecewise = fb.parameter(i).name.rfind("EMP.", 0) == 0;
       for (Eigen::Index j = 0; j < fa.parameterCount(); ++j)
-        if (fa.parameter(j).name == fb.parameter(i).name) fb.parameter(i).value = fa.parameter(j).value;
+        if (fa.parameter(j).name == fb.parameter(i).name && (sameSpan || !piecewise))
+          fb.parameter(i).value = fa.parameter(j).value;
       if (!fb.parameter(i).estimated) continue;
       s.estimated.push_back(static_cast<std::size_t>(i));
       s.forceApriori.push_back(constrainToFit ? fb.parameter(i).value : model);

@@ -137,6 +137,14 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
   for (const auto& f : files) ptr.push_back(&f);
   std::sort(ptr.begin(), ptr.end(), [](auto* a, auto* b) { return a->header.firstEpoch < b->header.firstEpoch; });
   const time::Epoch first = ptr.front()->epochs.front().time, last = ptr.back()->epochs.back().time;
+  // The a priori must be of the arc or end just before it (the previous day's product): the
+  // environment of the run covers no more, and a fit extrapolated over days is no a priori.
+  const auto iso = [&](const time::Epoch& t) { return scales.iso(t, time::TimeScale::GPST, 0); };
+  if (last < orbits.arcStart() - 36 * 3600.0 || orbits.arcEnd() < first)
+    throw Error(fmt::format("pod: the a priori orbits ({}{}) cover {} .. {}, not the arc {} .. {}: "
+                            "give SP3 files of the day or of the day before",
+                            in.apriori.front().string(), in.apriori.size() > 1 ? ", ..." : "",
+                            iso(first), iso(last), iso(orbits.arcStart()), iso(orbits.arcEnd())));
   const PreciseOrbits samples = preciseOrbitsInGcrs(ptr, env, first, last);
   std::map<std::string, ClockSamples> clocks;
   for (const auto* f : ptr)
@@ -167,8 +175,11 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
     const std::string srp = prn[0] == 'J' ? opt.srpQzss : opt.srpGps;
     const auto& smp = samples.samples.at(prn);
     try {
-      SatelliteDynamics ad = factory.make(prn, smp.front().epoch, orbits.arcEnd() + 600.0, srp);
-      SatelliteDynamics bd = factory.make(prn, orbits.arcStart() - 600.0, orbits.arcEnd() + 600.0, srp);
+      // The spans set the empirical-acceleration pieces (force/empirical_acceleration.hpp:
+      // the first and last extend beyond them): those of the fit over its samples, those of
+      // the estimation over the arc (a span with margins would add a 20-minute piece).
+      SatelliteDynamics ad = factory.make(prn, smp.front().epoch, smp.back().epoch, srp);
+      SatelliteDynamics bd = factory.make(prn, orbits.arcStart(), orbits.arcEnd(), srp);
       NetworkOrbits one(orbits.grid(), env, fit.propagation);
       one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas,
                        opt.forceApriori == "fit");
@@ -187,6 +198,10 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
   }
   step.count("satellites", static_cast<double>(used));
   step.count("left out", static_cast<double>(orbits.satellites().size() - used));
+  if (used == 0)
+    throw Error(fmt::format("pod: no satellite has a usable a priori orbit from {}{}",
+                            in.apriori.front().string(),
+                            res.warnings.empty() ? "" : " (" + res.warnings.back() + ")"));
 }
 
 // Reads and preprocesses every station (2 threads); stations that cannot be used are reported

@@ -108,3 +108,63 @@ TEST(CliPod, EstimatedEopGivesTheAprioriErrorBack) {
   // (CliPod.SimulatedNetworkAgainstTruth: < 20 cm median).
   EXPECT_LT(j["validation"]["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>(), 0.20);
 }
+
+// Empirical accelerations (dynamics.empirical_interval_h: 12, paper Table 5): two 12 h pieces
+// over the day in the estimation, and in the fit of the a priori orbit the pieces of its own
+// samples (the fit of the previous day's product once had a piece without samples: every
+// satellite failed, "EMP.R.2 has no observations"). Every satellite must be used. Free
+// empirical accelerations on a small network lose the origin (measured: 2.6 m on these 8
+// stations; 7 cm and stations 14 cm north on the 133-station network): they are constrained
+// here, to 1 nm/s^2, and the orbits must stay near those without them: 8 stations at 10 min
+// are a weak network, 0.67 m without empirical accelerations and 0.81 m with them (measured
+// 2026-12-21); a failed fit or a lost origin gives metres.
+TEST(CliPod, EmpiricalAccelerationsOverTheDay) {
+  MICHI_REQUIRE_DATA(kPrev);
+  MICHI_REQUIRE_DATA(kDay);
+  MICHI_REQUIRE_DATA(kSinex);
+  const auto dir = michi::test::tempDir("cli_pod_emp");
+  const auto sim = michi::test::runMichi(
+      "simulate --truth-sp3 " + data(kPrev) + " " + data(kDay) + " --stations " + data(kSinex) +
+      " --sites BADG,CORD,HOB2,LHAZ,POLV,SUTH,TLSE,USN7 --day 2016-044 --interval 600 --systems G"
+      " --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  {
+    std::ofstream c(dir / "emp.yaml");
+    c << "dynamics:\n  empirical_interval_h: 12\npod:\n  interval_s: 600\n"
+         "  parameter_sigmas: [\"EMP.*=1e-9\", \"J*:ECOM2.*=0\", \"ECOM2.D2*=3e-10\", \"ECOM2.B1*=3e-10\"]\n";
+  }
+  const auto pod = michi::test::runMichi(
+      "pod --day 2016-044 --obs " + (dir / "sim" / "obs").string() + " --apriori " + data(kPrev) +
+      " --stations " + data(kSinex) + " --systems G --reference-sp3 " + data(kDay) +
+      " --config " + (dir / "emp.yaml").string() + " --out " + (dir / "pod").string());
+  ASSERT_EQ(pod.status, 0) << pod.out;
+  std::ifstream in(dir / "pod" / "pod.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  int used = 0, withEmp = 0;
+  for (const auto& s : j["satellites"]) {
+    used += s["used"].get<bool>();
+    withEmp += s["force_parameters"].contains("EMP.A.1") && !s["force_parameters"].contains("EMP.A.2");
+  }
+  EXPECT_GE(used, 29) << pod.out;
+  EXPECT_EQ(withEmp, used);  // two pieces, no third
+  EXPECT_LT(j["validation"]["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>(), 1.2);
+}
+
+// No satellite with an a priori orbit: a clear error naming the a priori file.
+TEST(CliPod, AprioriOfAnotherDayIsAClearError) {
+  constexpr const char* kOther = "sp3/igs_2010_182-183/igs15904.sp3";
+  MICHI_REQUIRE_DATA(kOther);
+  MICHI_REQUIRE_DATA(kSinex);
+  const auto dir = michi::test::tempDir("cli_pod_other_day");
+  const auto sim = michi::test::runMichi(
+      "simulate --truth-sp3 " + data(kPrev) + " " + data(kDay) + " --stations " + data(kSinex) +
+      " --sites BADG,CORD,HOB2 --day 2016-044 --interval 900 --span 2h --systems G --out " +
+      (dir / "sim").string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const auto pod = michi::test::runMichi("pod --day 2016-044 --obs " + (dir / "sim" / "obs").string() +
+                                         " --apriori " + data(kOther) + " --systems G --out " +
+                                         (dir / "pod").string());
+  EXPECT_NE(pod.status, 0);
+  EXPECT_NE(pod.out.find("igs15904.sp3"), std::string::npos) << pod.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pod" / "products" / "MIC0OPSFIN_20160440000_01D_05M_ORB.SP3"));
+}
