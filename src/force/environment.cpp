@@ -74,6 +74,17 @@ Environment EnvironmentProvider::at(const time::Epoch& e) const {
   return finish(e, std::move(env));
 }
 
+Eigen::Matrix3d EnvironmentProvider::itrsToGcrs(const time::Epoch& e) const {
+  frames::EopValues eop = eop_->interpolated(e);
+  if (subdaily_) {
+    const auto c = subdaily_->at(e);
+    eop.xp_rad += c[0];
+    eop.yp_rad += c[1];
+    eop.ut1MinusTai_s += c[2];
+  }
+  return frames::EarthRotation(e, eop, pole_).itrsToGcrs();
+}
+
 Environment EnvironmentProvider::atExact(const time::Epoch& e) const {
   Environment env;
   env.epoch = e;

@@ -56,6 +56,9 @@ class EnvironmentProvider {
 
   // Throws OutOfSpanError outside [start - 6 h, end + 6 h] (the tables' span).
   Environment at(const time::Epoch& e) const;
+  // at(e).itrsToGcrs alone, bit for bit, without TDB and the bodies (the light-time loop of
+  // PPP rotates precise ITRS orbits several times per observation).
+  Eigen::Matrix3d itrsToGcrs(const time::Epoch& e) const;
   // The same with every series evaluated directly (eraDtdb, the sub-daily EOP terms): the
   // reference that at() is tested against. The CIP still comes from the table.
   Environment atExact(const time::Epoch& e) const;

@@ -228,7 +228,7 @@ bool PreciseSatelliteSource::stateGcrs(const std::string& sat, const time::Epoch
                                        Eigen::Vector3d& r, Eigen::Vector3d* v) const {
   Eigen::Vector3d rI, vI;
   if (!eph_.position(sat, t, rI, v ? &vI : nullptr)) return false;
-  const Eigen::Matrix3d q = env_->at(t).itrsToGcrs;
+  const Eigen::Matrix3d q = env_->itrsToGcrs(t);
   r = q * rI;
   // GCRS velocity: v = Q (v_rot + omega x r) (ITRS rates; polar-motion rate neglected).
   if (v) *v = q * (vI + Eigen::Vector3d(0, 0, obs::kEarthRotationRate).cross(rI));

@@ -75,6 +75,18 @@ TEST(Environment, FastPathMatchesExactEvaluation) {
   expectFastMatchesExact(wide, y, 7 * 365.0 * 86400.0, 2);
 }
 
+// The rotation-only path (PPP's light-time loop) is the rotation of at(), bit for bit.
+TEST(Environment, RotationOnlyIsTheRotationOfAt) {
+  MICHI_REQUIRE_ENVIRONMENT();
+  const auto day = test::realTimeScales()->fromCivil({2020, 6, 25, 0, 0, 0.0}, time::TimeScale::GPST);
+  const EnvironmentProvider p = test::realEnvironmentOver(day, day + 86400.0);
+  for (int k = 0; k < 500; ++k) {
+    const time::Epoch t = day - 3600.0 + 211.37 * k;
+    const Eigen::Matrix3d a = p.at(t).itrsToGcrs, b = p.itrsToGcrs(t);
+    EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0) << k;
+  }
+}
+
 TEST(Environment, FastPathKeepsTheSpanOfTheTables) {
   MICHI_REQUIRE_ENVIRONMENT();
   const auto day = test::realTimeScales()->fromCivil({2020, 6, 25, 0, 0, 0.0}, time::TimeScale::GPST);
