@@ -68,7 +68,8 @@ double slantTec(const SimulationOptions& opt, const frames::Geodetic& g, double 
 class StationSimulator {
  public:
   StationSimulator(const SharedTruth& truth, const StationSetup& st)
-      : t_(truth), st_(st), rnd_(truth.opt.seed, "station " + st.code) {
+      : t_(truth), st_(st), rnd_(truth.opt.seed, "station " + st.code),
+        events_(truth.opt.seed, "events " + st.code) {
     const std::size_t n = t_.grid.count;
     res_.clock_s.assign(n, 0.0);
     phaseClock_s_.assign(n, 0.0);
@@ -96,7 +97,7 @@ class StationSimulator {
     const std::size_t n = t_.grid.count;
     std::set<std::size_t> jumps;
     for (int i = 0; i < o.clockJumpsPerStation && n > 2; ++i)
-      jumps.insert(static_cast<std::size_t>(rnd_.integer(1, static_cast<long>(n) - 1)));
+      jumps.insert(static_cast<std::size_t>(events_.integer(1, static_cast<long>(n) - 1)));
     double clk = rnd_.uniform(-5e-7, 5e-7), jumpSum = 0.0;
     double zwd = rnd_.uniform(0.05, 0.25);
     const double sq = std::sqrt(t_.grid.interval_s);
@@ -134,7 +135,7 @@ class StationSimulator {
     const std::size_t n = t_.grid.count;
     const auto len = static_cast<std::size_t>(std::max(1.0, std::round(t_.opt.gapLength_s / t_.grid.interval_s)));
     for (int i = 0; i < t_.opt.gapsPerStation && n > len + 2; ++i) {
-      const auto k0 = static_cast<std::size_t>(rnd_.integer(1, static_cast<long>(n - len - 1)));
+      const auto k0 = static_cast<std::size_t>(events_.integer(1, static_cast<long>(n - len - 1)));
       for (std::size_t k = k0; k < k0 + len; ++k) inGap_[k] = true;
       res_.events.push_back({{"type", "gap"}, {"station", st_.longName}, {"from", iso(t_.grid.at(k0))},
                              {"to", iso(t_.grid.at(k0 + len - 1))}, {"epochs", len}});
@@ -276,14 +277,14 @@ class StationSimulator {
       for (int d = -6; d <= 6; ++d) busy.insert({c.sat, c.epoch + static_cast<std::size_t>(d)});
     };
     for (int i = 0, tries = 0; i < t_.opt.slipsPerStation && !clean_.empty() && tries < 1000; ++tries) {
-      const CleanObs& c = clean_[static_cast<std::size_t>(rnd_.integer(0, static_cast<long>(clean_.size()) - 1))];
+      const CleanObs& c = clean_[static_cast<std::size_t>(events_.integer(0, static_cast<long>(clean_.size()) - 1))];
       if (!inside(c, 6) || busy.count({c.sat, c.epoch}) || c.elevation < 15 * kDeg) continue;
       long n1 = 0, n2 = 0;
       // |n1 - n2| >= 2: a jump of >= 2 wide-lane cycles in MW (slips with n1 - n2 = +-1 and a GF
       // change below 0.1 m, e.g. (5, 4), are the blind spot of MW + GF screening).
       while (std::abs(n1 - n2) < 2) {
-        n1 = rnd_.integer(-9, 9);
-        n2 = rnd_.integer(-9, 9);
+        n1 = events_.integer(-9, 9);
+        n2 = events_.integer(-9, 9);
       }
       slips_[{c.sat, c.epoch}] = {static_cast<double>(n1), static_cast<double>(n2)};
       claim(c);
@@ -294,9 +295,9 @@ class StationSimulator {
     }
     if (t_.opt.outlierRate <= 0) return;
     for (const CleanObs& c : clean_) {
-      if (rnd_.uniform() >= t_.opt.outlierRate) continue;
+      if (events_.uniform() >= t_.opt.outlierRate) continue;
       if (!inside(c, 3) || busy.count({c.sat, c.epoch})) continue;
-      const double err = rnd_.sign() * rnd_.uniform(10.0, 50.0);
+      const double err = events_.sign() * events_.uniform(10.0, 50.0);
       outliers_[{c.sat, c.epoch}] = err;
       claim(c);
       res_.events.push_back({{"type", "outlier"}, {"station", st_.longName}, {"sat", t_.sats[c.sat].prn},
@@ -395,7 +396,10 @@ class StationSimulator {
 
   const SharedTruth& t_;
   const StationSetup& st_;
-  Random rnd_;
+  // Two streams: the noise and the station's biases, clocks and troposphere (rnd_), and the
+  // injected events (events_: clock jumps, gaps, slips, outliers), so that the same seed with
+  // events gives the clean run's noise plus the events (issue 10 acceptance 5 compares them).
+  Random rnd_, events_;
   StationResult res_;
   Eigen::Vector3d arpOffset_ = Eigen::Vector3d::Zero();
   std::vector<double> phaseClock_s_;

@@ -335,6 +335,64 @@ TEST(Simulate, SameSeedSameBytes) {
   EXPECT_NE(slurp(sc.stations.front().file), slurp(sa.stations.front().file));
 }
 
+// The events have a random stream of their own: the same seed with slips and outliers gives the
+// clean run's observations plus the events, value for value (issue 10 acceptance 5 compares a
+// clean and a bad day): every code value equal except the outlier's (off by its error_m), every
+// phase off by the integer sum of the slips so far on its satellite (exactly, to the 0.001 cycle
+// of the RINEX format), nothing else changed.
+TEST(Simulate, EventsLeaveTheNoiseOfTheCleanRun) {
+  MICHI_REQUIRE_SIM_DATA();
+  SimulationOptions o = options(3.0, 30.0);
+  const auto a = test::tempDir("sim_clean"), b = test::tempDir("sim_events_only");
+  const SimulationSummary sa = simulate(inputs(a, {"KOKB"}), o, *test::realTimeScales(), environment());
+  o.slipsPerStation = 5;
+  o.outlierRate = 0.01;
+  const SimulationSummary sb = simulate(inputs(b, {"KOKB"}), o, *test::realTimeScales(), environment());
+  const auto& scales = *test::realTimeScales();
+  const io::RinexObsData ca = io::readRinexObs(sa.stations.front().file, scales);
+  const io::RinexObsData cb = io::readRinexObs(sb.stations.front().file, scales);
+  std::map<std::pair<std::string, std::string>, std::pair<std::string, double>> outlier;  // -> (code, m)
+  std::map<std::pair<std::string, std::string>, std::pair<long, long>> slip;
+  for (const auto& e : readJson(b / "truth/events.json")) {
+    const std::pair<std::string, std::string> key{e["sat"], e["epoch"]};
+    if (e["type"] == "outlier") outlier[key] = {e["obs"], e["error_m"]};
+    if (e["type"] == "slip") slip[key] = {e["l1_cycles"], e["l2_cycles"]};
+  }
+  ASSERT_EQ(slip.size(), 5u);
+  ASSERT_GT(outlier.size(), 3u);
+  ASSERT_EQ(ca.epochs.size(), cb.epochs.size());
+  std::map<std::string, std::pair<long, long>> slipped;
+  std::size_t outliersSeen = 0, values = 0;
+  for (std::size_t k = 0; k < ca.epochs.size(); ++k) {
+    const auto& ea = ca.epochs[k];
+    const auto& eb = cb.epochs[k];
+    ASSERT_EQ(ea.sats.size(), eb.sats.size());
+    const std::string t = scales.iso(ea.epoch, time::TimeScale::GPST, 1);
+    for (std::size_t i = 0; i < ea.sats.size(); ++i) {
+      const auto& xa = ea.sats[i];
+      const auto& xb = eb.sats[i];
+      ASSERT_EQ(xa.sat, xb.sat);
+      const auto& types = ca.header.obsTypes.at(xa.sat[0]);  // codes, then the two phases
+      if (auto it = slip.find({xa.sat, t}); it != slip.end()) {
+        slipped[xa.sat].first += it->second.first;
+        slipped[xa.sat].second += it->second.second;
+      }
+      const auto out = outlier.find({xa.sat, t});
+      for (std::size_t j = 0; j < types.size(); ++j) {
+        double expected = 0.0;
+        if (out != outlier.end() && types[j] == out->second.first) expected = out->second.second;
+        if (j + 2 == types.size()) expected = static_cast<double>(slipped[xa.sat].first);
+        if (j + 1 == types.size()) expected = static_cast<double>(slipped[xa.sat].second);
+        EXPECT_NEAR(xb.values[j] - xa.values[j], expected, 0.0015) << xa.sat << " " << t << " " << types[j];
+        ++values;
+      }
+      outliersSeen += out != outlier.end();
+    }
+  }
+  EXPECT_EQ(outliersSeen, outlier.size());
+  EXPECT_GT(values, 10000u);
+}
+
 // Injected cycle slips, code outliers and clock jumps are found by michi's preprocessing at
 // their epochs: a new arc (MW or GF) at the slip epoch, the outlier epoch rejected, the jump
 // repaired. Asserted: every clock jump, >= 90 % of the slips and of the outliers.
