@@ -159,6 +159,10 @@ pod:
   centre: MIC
   project: OPS
   solution: FIN
+  # Save each step's result under OUT/steps with a key of its inputs (files, configuration
+  # sections, binary), so that a rerun skips the steps whose inputs did not change (a priori
+  # orbits, solution); false: always compute, nothing saved.
+  step_cache: true
 
 # michi spp: single point positioning from code and broadcast ephemerides (a priori for the POD).
 spp:

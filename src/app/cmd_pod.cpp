@@ -84,7 +84,8 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["peak_rss_mb"] = r.peakRss_MB;
   j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}, {"stations", r.sinexFile.string()}};
   j["steps"] = nlohmann::json::array();
-  for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
+  for (const auto& s : r.steps)
+    j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"cached", s.cached}, {"counts", s.counts}});
   j["iterations"] = nlohmann::json::array();
   for (const auto& i : r.iterations)
     j["iterations"].push_back({{"number", i.number},
@@ -122,6 +123,7 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
     for (const auto& z : p.ztd)
       e["ztd_m"].push_back({{"epoch", scales.iso(z.start, time::TimeScale::GPST, 0)}, {"value", z.value_m}, {"wet", z.wet_m}});
     e["rejected"] = p.rejected;
+    e["preprocessing"] = p.preprocessing;  // slips (new arcs), outliers, clock jumps found
     e["warnings"] = p.warnings;
     j["stations"].push_back(e);
   }
@@ -150,7 +152,7 @@ void printSummary(const pod::PodResult& r) {
                            r.day, used, r.stations.size() - used, r.observations, r.parameters,
                            r.epochParameters, r.sigma0);
   Table steps({"step", "s"});
-  for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds)});
+  for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds) + (s.cached ? " (cached)" : "")});
   steps.print(std::cout);
   Table st({"station", "fid", "phase RMS cm", "code RMS m", "phase obs", "dE cm", "dN cm", "dU cm"});
   for (const auto& s : r.stations) {
@@ -312,6 +314,7 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     in.blq = a->blq.empty() ? dataPath(podCfg.getString("ocean_loading")) : std::filesystem::path(a->blq);
     in.satellites = splitList(a->sats);
     in.out = a->out;
+    in.configFile = ctx.configFile();
     const auto& scales = ctx.timeScales();
     int year = 0, doy = 0;
     if (std::sscanf(a->day.c_str(), "%d-%d", &year, &doy) != 2) throw Error("--day: expected YYYY-DDD");

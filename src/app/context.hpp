@@ -28,6 +28,7 @@ class Context {
 
   const Config& config();
   const std::filesystem::path& dataDir();
+  const std::string& configFile() const { return options_.configFile; }  // "" = the default
   // A data file named by a configuration key such as "data.eop" (relative to the data folder).
   std::filesystem::path dataFile(const std::string& sectionDotKey);
   const time::TimeScales& timeScales();

@@ -28,6 +28,8 @@
 #include "pod/ppp_solve.hpp"
 #include "pod/ppp_station.hpp"
 #include "pod/precise_orbit.hpp"
+#include "pod/step_cache.hpp"
+#include "pod/step_results.hpp"
 
 namespace michi::pod {
 
@@ -61,7 +63,7 @@ class StepTimer {
  public:
   StepTimer(PodResult& r, std::string name, const PodProgress& progress)
       : r_(r), progress_(progress), t0_(Clock::now()) {
-    r_.steps.push_back({std::move(name), 0.0, {}});
+    r_.steps.push_back({std::move(name), 0.0, false, {}});
     say(fmt::format("step {}: {}", r_.steps.size(), r_.steps.back().name));
   }
   ~StepTimer() {
@@ -72,6 +74,10 @@ class StepTimer {
     say(fmt::format("  {} done in {:.1f} s{}", s.name, s.seconds, counts));
   }
   void count(const std::string& k, double v) { r_.steps.back().counts[k] = v; }
+  void cached() {
+    r_.steps.back().cached = true;
+    say("  " + r_.steps.back().name + ": inputs unchanged, restored from the saved step");
+  }
   void say(const std::string& line) const {
     spdlog::info("pod: {}", line);
     if (progress_) progress_(line);
@@ -525,6 +531,7 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.centre = p.getString("centre");
   o.project = p.getString("project");
   o.solution = p.getString("solution");
+  o.stepCache = p.getBool("step_cache");
   if (o.centre.size() != 3 || o.project.size() != 3 || o.solution.size() != 3)
     throw Error("pod.centre, pod.project and pod.solution must have 3 characters each (IGS long names)");
   return o;
@@ -564,9 +571,23 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     step.count("observation files", static_cast<double>(files.size()));
     step.count("antennas", static_cast<double>(tables.antennas.size()));
   }
+  // Saved steps (OUT/steps) and the temporaries a killed run left (OUT, OUT/products).
+  removeStaleTemporaries(in.out);
+  removeStaleTemporaries(in.out / "products");
+  const StepCache cache(in.out / "steps", opt.stepCache);
+  const StepKey aprioriKey = detail::aprioriKey(in, o);
   {
     StepTimer step(res, "a priori orbits", progress);
-    aprioriOrbits(in, o, config, dataDir, env, orbits, res, step);
+    if (const auto saved = cache.load("apriori_orbits", aprioriKey)) {
+      const DynamicsFactory factory(DynamicsOptions::fromConfig(config, dataDir), dataDir, env);
+      detail::restoreAprioriOrbits(*saved, factory, o, orbits, res.warnings);
+      step.cached();
+    } else {
+      const std::size_t w0 = res.warnings.size();
+      aprioriOrbits(in, o, config, dataDir, env, orbits, res, step);
+      cache.save("apriori_orbits", aprioriKey,
+                 detail::saveAprioriOrbits(orbits, {res.warnings.begin() + static_cast<std::ptrdiff_t>(w0), res.warnings.end()}));
+    }
   }
   std::vector<NetworkStation> stations;
   {
@@ -577,24 +598,36 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   Eigen::MatrixXd stationCov;
   {
     StepTimer step(res, "iterations", progress);
-    stationCov = iterate(o, orbits, env, stations, res, step);
+    const StepKey key = detail::solutionKey(aprioriKey, files, in);
+    const auto saved = cache.load("solution", key);
+    if (saved && detail::restoreSolution(*saved, orbits, stations, res, stationCov)) {
+      step.cached();
+      orbits.propagate(o.threads);  // the final linearisation, as after the iterations
+      modelStations(o, orbits, env, stations);
+    } else {
+      stationCov = iterate(o, orbits, env, stations, res, step);
+      cache.save("solution", key, detail::saveSolution(orbits, stations, res, stationCov));
+    }
   }
   {
     StepTimer step(res, "products", progress);
     statistics(o, orbits, stations, res);
     res.orbits = orbitProduct(o, orbits, env, res);
     res.clocks = clockProduct(o, orbits, stations);
+    // Written into a staging folder that replaces products/ whole (no half-written product).
     const std::filesystem::path dir = in.out / "products";
-    std::filesystem::create_directories(dir);
+    StagedFolder staged(dir);
     // The sampling code of the long name: "05M", "30S" (IGS guidelines).
     const int iv = static_cast<int>(std::lround(grid.interval_s));
     const std::string smp = iv % 60 == 0 ? fmt::format("{:02d}M", iv / 60) : fmt::format("{:02d}S", iv);
     res.sp3File = dir / productName(o, year, doy, smp, "ORB", "SP3");
     res.clockFile = dir / productName(o, year, doy, smp, "CLK", "CLK");
-    io::writeSp3(res.sp3File, res.orbits, scales);
-    io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
     res.sinexFile = dir / productName(o, year, doy, "01D", "SOL", "SNX");
-    io::writeSinex(res.sinexFile, sinexProduct(o, stations, stationCov, res, res.end));
+    const auto staging = [&](const std::filesystem::path& f) { return staged.staging() / f.filename(); };
+    io::writeSp3(staging(res.sp3File), res.orbits, scales);
+    io::writeRinexClock(staging(res.clockFile), res.clocks, scales, 3.04);
+    io::writeSinex(staging(res.sinexFile), sinexProduct(o, stations, stationCov, res, res.end));
+    staged.commit();
     step.count("satellites", static_cast<double>(res.orbits.header.satellites.size()));
   }
   res.peakRss_MB = peakRssMb();

@@ -48,6 +48,7 @@ struct PodOptions {
   std::string centre = "MIC";     // 3-character analysis centre of the IGS long names
   std::string project = "OPS";    // 3 characters: OPS, MGX, ...
   std::string solution = "FIN";   // FIN, RAP, ...
+  bool stepCache = true;          // save / reuse step results under OUT/steps (pod/step_cache.hpp)
   // From the "pod" section (and "ppp" defaults for the station model).
   static PodOptions fromConfig(const Config& root);
 };
@@ -62,11 +63,13 @@ struct PodInputs {
   std::filesystem::path blq;                         // ocean loading (optional)
   std::vector<std::string> satellites;               // empty: every GPS (+QZSS) satellite
   std::filesystem::path out;                         // products go to out/products
+  std::filesystem::path configFile;                  // the user configuration (step keys)
 };
 
 struct PodStep {
   std::string name;
   double seconds = 0.0;
+  bool cached = false;               // restored from OUT/steps (inputs unchanged)
   std::map<std::string, double> counts;
 };
 
