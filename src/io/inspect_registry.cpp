@@ -20,6 +20,7 @@
 #include "io/sinex.hpp"
 #include "io/crd.hpp"
 #include "io/cpf.hpp"
+#include "io/bias_sinex.hpp"
 
 namespace michi::io {
 
@@ -45,6 +46,7 @@ const std::vector<FormatInspector>& formatInspectors() {
     v.push_back(sinexInspector());
     v.push_back(crdInspector());
     v.push_back(cpfInspector());
+    v.push_back(biasSinexInspector());
     return v;
   }();
   return all;
