@@ -150,6 +150,25 @@ pod:
   max_screening_rounds: 4
   # Worker threads (stations, satellites).
   threads: 2
+  # Phase ambiguities: float, or fixed (integer ambiguity resolution after the float solution:
+  # wide-lane from Melbourne-Wuebbena, narrow-lane by LAMBDA per station on between-satellite
+  # differences, with satellite fractional-cycle biases from the network; docs/pod.md).
+  ambiguities: float
+  # Arcs shorter than this (s) stay float.
+  ar_min_arc_s: 1800.0
+  # Wide-lane: fixed where |MW mean - biases - integer| <= this (cycles) and the sigma of the
+  # arc's MW mean <= ar_wl_max_sigma_cycles.
+  ar_wl_max_fraction: 0.25
+  ar_wl_max_sigma_cycles: 0.1
+  # Narrow-lane validation: LAMBDA ratio (second best / best squared norm) and bootstrapped
+  # success rate of the fixed subset (partial fixing drops the least precise until both pass).
+  ar_ratio: 3.0
+  ar_success_rate: 0.999
+  # Sigma (m) of the fixed integers as conditions in the normal equations.
+  ar_constraint_sigma_m: 0.0001
+  # Simulation truth (michi simulate's truth/ambiguities.json) to count wrong fixes in
+  # pod.json; "" none.
+  ar_truth: ""
   # Default inputs (relative to the data folder; michi pod --atx/--stations/--blq override):
   # antenna files searched in order, station coordinates (SINEX; "" none), ocean loading (BLQ).
   antennas: [antex/sidereon_igs20_gps_sats_plus_TRM59800_LEIAR20.atx, antex/orekit_igs20-small.atx, antex/orekit_igs14-small.atx, antex/ngs_abs.pcv]

@@ -24,8 +24,32 @@ struct PodArgs {
   std::string stations, blq;
   std::vector<std::string> refSp3, refClk;
   double interval = 0, mask = -1;
-  std::string systems;
+  std::string systems, ambiguities, ambiguityTruth;
 };
+
+// The ambiguity resolution's figures (pod.json "ambiguities").
+nlohmann::json ambiguityJson(const pod::PodAmbiguityReport& a) {
+  const auto rate = [&](std::size_t n) { return a.arcs ? static_cast<double>(n) / static_cast<double>(a.arcs) : 0.0; };
+  nlohmann::json j{{"mode", a.mode}};
+  if (a.mode != "fixed") return j;
+  j["arcs"] = a.arcs;
+  j["wide_lane_fixed"] = a.wideLaneFixed;
+  j["narrow_lane_fixed"] = a.narrowLaneFixed;
+  j["wide_lane_fixed_fraction"] = rate(a.wideLaneFixed);
+  j["narrow_lane_fixed_fraction"] = rate(a.narrowLaneFixed);
+  j["conditions"] = a.constraints;
+  j["station_systems_fixed"] = a.stationsFixed;
+  j["seconds"] = a.seconds;
+  if (a.truthArcs >= 0)
+    j["truth"] = {{"arcs_found", a.truthArcs},
+                  {"wide_lane_wrong", a.wideLaneWrong},
+                  {"narrow_lane_wrong", a.narrowLaneWrong},
+                  {"wide_lane_wrong_fraction", a.wideLaneFixed ? static_cast<double>(a.wideLaneWrong) / static_cast<double>(a.wideLaneFixed) : 0.0},
+                  {"narrow_lane_wrong_fraction", a.narrowLaneFixed ? static_cast<double>(a.narrowLaneWrong) / static_cast<double>(a.narrowLaneFixed) : 0.0}};
+  j["satellite_wide_lane_bias_cycles"] = a.wideLaneBias_cycles;
+  j["satellite_narrow_lane_bias_cycles"] = a.narrowLaneBias_cycles;
+  return j;
+}
 
 // RINEX observation files: files as given, folders expanded to the RINEX files in them
 // (".??o", ".??d", ".rnx", ".crx", optionally compressed), sorted.
@@ -83,6 +107,7 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;
   j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}, {"stations", r.sinexFile.string()}};
+  j["ambiguities"] = ambiguityJson(r.ambiguity);
   j["steps"] = nlohmann::json::array();
   for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
   j["iterations"] = nlohmann::json::array();
@@ -152,6 +177,12 @@ void printSummary(const pod::PodResult& r) {
   Table steps({"step", "s"});
   for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds)});
   steps.print(std::cout);
+  if (const auto& a = r.ambiguity; a.mode == "fixed" && a.arcs > 0)
+    std::cout << fmt::format("ambiguities: {} arcs, wide-lane fixed {:.1f} %, narrow-lane fixed {:.1f} %{}\n", a.arcs,
+                             100.0 * static_cast<double>(a.wideLaneFixed) / static_cast<double>(a.arcs),
+                             100.0 * static_cast<double>(a.narrowLaneFixed) / static_cast<double>(a.arcs),
+                             a.truthArcs >= 0 ? fmt::format(" (wrong vs truth: wide-lane {}, narrow-lane {})",
+                                                            a.wideLaneWrong, a.narrowLaneWrong) : "");
   Table st({"station", "fid", "phase RMS cm", "code RMS m", "phase obs", "dE cm", "dN cm", "dU cm"});
   for (const auto& s : r.stations) {
     if (!s.used) {
@@ -284,6 +315,9 @@ void addPodCommand(CLI::App& app, Context& ctx) {
   cmd->add_option("--interval", a->interval, "Processing interval in s (default: pod.interval_s)");
   cmd->add_option("--elevation-mask", a->mask, "Elevation mask in degrees (default: pod.elevation_mask_deg)");
   cmd->add_option("--systems", a->systems, "Systems, e.g. G or GJ (default: pod.systems)");
+  cmd->add_option("--ambiguities", a->ambiguities, "float or fixed (default: pod.ambiguities)")
+      ->check(CLI::IsMember({"float", "fixed"}));
+  cmd->add_option("--ambiguity-truth", a->ambiguityTruth, "Simulation truth/ambiguities.json: wrong fixes in pod.json (default: pod.ar_truth)");
   cmd->add_option("--reference-sp3", a->refSp3, "Reference orbits (SP3) to compare the products with (Helmert + R/A/C)");
   cmd->add_option("--reference-clk", a->refClk, "Reference clocks (RINEX clock; default: the reference SP3 clocks)");
   cmd->add_option("--out", a->out, "Output folder (products in OUT/products, pod.json in OUT)");
@@ -293,6 +327,8 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     if (a->interval > 0) opt.station.interval_s = a->interval;
     if (a->mask >= 0) opt.station.elevationMask_deg = a->mask;
     if (!a->systems.empty()) opt.station.systems = a->systems;
+    if (!a->ambiguities.empty()) opt.ambiguity.mode = a->ambiguities;
+    if (!a->ambiguityTruth.empty()) opt.ambiguity.truth = a->ambiguityTruth;
     const Config podCfg = ctx.config().section("pod");
     auto dataPath = [&ctx](const std::string& p) -> std::filesystem::path {
       if (p.empty() || p == "none") return {};

@@ -253,6 +253,24 @@ class StationBiases final : public Parametrization {
         l -= st_[s].prepared->state.isb_m;
       }
     if (!gi.empty()) ne.add(gi, gv, l, 1.0e6);
+    // Fixed integers (ambiguity resolution): sum c_k (B_k + dB_k) = value, at the current B.
+    for (const auto& c : fixed_) {
+      std::vector<int> ci;
+      std::vector<double> cv;
+      double lc = c.value_m;
+      for (const auto& [s, arc, coef] : c.terms) {
+        const auto it = amb_[s].find(arc);
+        if (it == amb_[s].end()) break;  // the arc lost its phase to screening: condition dropped
+        ci.push_back(it->second);
+        cv.push_back(coef);
+        lc -= coef * st_[s].prepared->state.ambiguity_m.at(arc);
+      }
+      if (ci.size() == c.terms.size()) ne.add(ci, cv, lc, 1.0 / (fixedSigma_m_ * fixedSigma_m_));
+    }
+  }
+  void setFixed(std::vector<AmbiguityConstraint> c, double sigma_m) {
+    fixed_ = std::move(c);
+    fixedSigma_m_ = sigma_m;
   }
   double update(const Eigen::VectorXd& dx) override {
     for (std::size_t s = 0; s < st_.size(); ++s) {
@@ -268,6 +286,8 @@ class StationBiases final : public Parametrization {
   std::vector<NetworkStation>& st_;
   std::vector<int> isb_;
   std::vector<std::map<int, int>> amb_;
+  std::vector<AmbiguityConstraint> fixed_;
+  double fixedSigma_m_ = 1.0e-4;
 };
 
 // --- satellite orbits: initial state and force-model parameters ---------------------------
@@ -376,6 +396,10 @@ NetworkNormals::NetworkNormals(const PodOptions& options, std::vector<NetworkSta
 }
 
 NetworkNormals::~NetworkNormals() = default;
+
+void NetworkNormals::setAmbiguityConstraints(std::vector<AmbiguityConstraint> c, double sigma_m) {
+  static_cast<StationBiases&>(*families_[2]).setFixed(std::move(c), sigma_m);
+}
 
 // Per network epoch: the receiver clocks of the stations and the satellite clocks observed,
 // the rows of every used code and phase observation, a zero-mean condition on the satellite

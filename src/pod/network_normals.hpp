@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "estim/parameters.hpp"
@@ -34,6 +35,13 @@ struct ObservationRef {
   const Satellite& sat;
   const Candidate& c;
   bool phase;
+};
+
+// An integer ambiguity fix as a condition on the float IF ambiguities (m):
+// sum_k coefficient_k B(station_k, arc_k) = value_m (pod/ambiguity_resolution.hpp).
+struct AmbiguityConstraint {
+  std::vector<std::tuple<std::size_t, int, double>> terms;  // station index, arc, coefficient
+  double value_m = 0.0;
 };
 
 class Parametrization {
@@ -78,6 +86,8 @@ class NetworkNormals {
   // The joint covariance (m^2) of the used stations' X Y Z (rows: NetworkStation::covarianceRow)
   // of the last solution with sigmas.
   const Eigen::MatrixXd& stationCovariance() const { return stationCovariance_; }
+  // Fixed integers: conditions on the ambiguities of the next solutions (sigma in m).
+  void setAmbiguityConstraints(std::vector<AmbiguityConstraint> c, double sigma_m);
 
  private:
   void addEpochs(estim::SparseNormalEquations& ne, std::vector<std::vector<int>>& clockOf);

@@ -23,6 +23,7 @@
 #include "io/sinex.hpp"
 #include "io/sinex_writer.hpp"
 #include "obs/gnss_signals.hpp"
+#include "pod/ambiguity_resolution.hpp"
 #include "pod/network_normals.hpp"
 #include "pod/network_orbits.hpp"
 #include "pod/ppp_solve.hpp"
@@ -258,13 +259,62 @@ void modelStations(const PodOptions& opt, const NetworkOrbits& orbits,
   });
 }
 
+// One solution of the normal equations, recorded as an iteration.
+detail::NetworkSolveStats solveRecorded(detail::NetworkNormals& normals, bool withSigmas, PodIteration rec,
+                                        PodResult& res, StepTimer& step) {
+  const detail::NetworkSolveStats st = normals.solveOnce(withSigmas);
+  rec.number = static_cast<int>(res.iterations.size()) + 1;
+  rec.sigma0 = st.sigma0;
+  rec.maxOrbitCorrection_m = st.maxOrbit_m;
+  rec.maxStationCorrection_m = st.maxStation_m;
+  rec.parameters = st.parameters;
+  rec.observations = st.observations;
+  res.iterations.push_back(rec);
+  res.sigma0 = st.sigma0;
+  res.observations = st.observations;
+  res.parameters = st.parameters;
+  res.epochParameters = st.epochParameters;
+  step.say(fmt::format("  iteration {}: sigma0 {:.3f}, orbit correction {:.4f} m, station {:.4f} m{}",
+                       rec.number, st.sigma0, st.maxOrbit_m, st.maxStation_m,
+                       rec.rejected ? fmt::format(", {} rejected", rec.rejected) : ""));
+  return st;
+}
+
+// Ambiguity resolution on the converged float solution (its linearisation current), the fixed
+// integers as conditions in the same normal equations, then the fixed solution and its
+// screening rounds.
+void fixedIterations(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
+                     std::vector<NetworkStation>& stations, detail::NetworkNormals& normals,
+                     PodResult& res, StepTimer& step) {
+  detail::AmbiguityFixing fx = detail::resolveAmbiguities(opt, stations, env.timeScales());
+  res.ambiguity = fx.report;
+  const PodAmbiguityReport& a = res.ambiguity;
+  step.say(fmt::format("  ambiguities: {} arcs >= {:.0f} min, wide-lane fixed {}, narrow-lane fixed {} ({} conditions){}",
+                       a.arcs, opt.ambiguity.minArc_s / 60.0, a.wideLaneFixed, a.narrowLaneFixed, a.constraints,
+                       a.truthArcs >= 0 ? fmt::format(", wrong vs truth: wide-lane {}, narrow-lane {}",
+                                                      a.wideLaneWrong, a.narrowLaneWrong) : ""));
+  step.count("wide-lane fixed", static_cast<double>(a.wideLaneFixed));
+  step.count("narrow-lane fixed", static_cast<double>(a.narrowLaneFixed));
+  normals.setAmbiguityConstraints(std::move(fx.constraints), opt.ambiguity.constraintSigma_m);
+  for (int round = 0; round <= opt.station.maxScreeningRounds; ++round) {
+    PodIteration rec;
+    if (round > 0) {
+      orbits.propagate(opt.threads);
+      modelStations(opt, orbits, env, stations);
+      for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
+      if (rec.rejected == 0) break;
+    }
+    solveRecorded(normals, true, rec, res, step);
+  }
+}
+
 // Gauss-Newton iterations until the corrections are below convergence_m, then screening rounds
 // (PPP's per-station rule on the converged linearisation) until none is rejected.
 // Returns the joint covariance of the station coordinates of the last solution.
 Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
                         std::vector<NetworkStation>& stations, PodResult& res, StepTimer& step) {
   detail::NetworkNormals normals(opt, stations, orbits);
-  bool converged = false;
+  bool converged = false, current = false;  // current: the model at the last solution
   int rounds = 0;
   for (int it = 1; it <= opt.maxIterations + opt.station.maxScreeningRounds; ++it) {
     orbits.propagate(opt.threads);
@@ -273,26 +323,23 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
     rec.number = it;
     if (converged) {
       for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
-      if (rec.rejected == 0) break;
+      if (rec.rejected == 0) {
+        current = true;
+        break;
+      }
       ++rounds;
     }
-    const detail::NetworkSolveStats st = normals.solveOnce(converged);
-    rec.sigma0 = st.sigma0;
-    rec.maxOrbitCorrection_m = st.maxOrbit_m;
-    rec.maxStationCorrection_m = st.maxStation_m;
-    rec.parameters = st.parameters;
-    rec.observations = st.observations;
-    res.iterations.push_back(rec);
-    res.sigma0 = st.sigma0;
-    res.observations = st.observations;
-    res.parameters = st.parameters;
-    res.epochParameters = st.epochParameters;
-    step.say(fmt::format("  iteration {}: sigma0 {:.3f}, orbit correction {:.4f} m, station {:.4f} m{}",
-                         it, st.sigma0, st.maxOrbit_m, st.maxStation_m,
-                         rec.rejected ? fmt::format(", {} rejected", rec.rejected) : ""));
+    const detail::NetworkSolveStats st = solveRecorded(normals, converged, rec, res, step);
     if (!converged && (std::max(st.maxOrbit_m, st.maxStation_m) < opt.convergence_m ||
                        it >= opt.maxIterations))
       converged = true;
+  }
+  if (opt.ambiguity.mode == "fixed") {
+    if (!current) {
+      orbits.propagate(opt.threads);
+      modelStations(opt, orbits, env, stations);
+    }
+    fixedIterations(opt, orbits, env, stations, normals, res, step);
   }
   // The final linearisation (corrections applied) for the residuals and products.
   orbits.propagate(opt.threads);
@@ -525,6 +572,14 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.centre = p.getString("centre");
   o.project = p.getString("project");
   o.solution = p.getString("solution");
+  o.ambiguity.mode = p.getChoice("ambiguities", {"float", "fixed"});
+  o.ambiguity.minArc_s = p.getDouble("ar_min_arc_s");
+  o.ambiguity.wlMaxFraction = p.getDouble("ar_wl_max_fraction");
+  o.ambiguity.wlMaxSigma_cycles = p.getDouble("ar_wl_max_sigma_cycles");
+  o.ambiguity.ratio = p.getDouble("ar_ratio");
+  o.ambiguity.successRate = p.getDouble("ar_success_rate");
+  o.ambiguity.constraintSigma_m = p.getDouble("ar_constraint_sigma_m");
+  o.ambiguity.truth = p.getString("ar_truth");
   if (o.centre.size() != 3 || o.project.size() != 3 || o.solution.size() != 3)
     throw Error("pod.centre, pod.project and pod.solution must have 3 characters each (IGS long names)");
   return o;

@@ -34,6 +34,18 @@
 
 namespace michi::pod {
 
+// Integer ambiguity resolution (pod.ambiguities and pod.ar_*; pod/ambiguity_resolution.hpp).
+struct AmbiguityOptions {
+  std::string mode = "float";        // "float" or "fixed"
+  double minArc_s = 1800.0;          // arcs shorter than this stay float
+  double wlMaxFraction = 0.25;       // |MW - bias - integer| that fixes a wide-lane (cycles)
+  double wlMaxSigma_cycles = 0.1;    // sigma of the arc's MW mean that fixes it
+  double ratio = 3.0;                // LAMBDA ratio test
+  double successRate = 0.999;        // bootstrapped success rate of the fixed set
+  double constraintSigma_m = 1.0e-4; // the integers as constraints in the normal equations
+  std::string truth;                 // michi simulate's truth/ambiguities.json: wrong fixes
+};
+
 struct PodOptions {
   PppOptions station;             // interval, mask, sigmas, troposphere, screening, systems
   double arc_h = 24.0;            // arc length (24; 30 needs the neighbour days' RINEX)
@@ -48,6 +60,7 @@ struct PodOptions {
   std::string centre = "MIC";     // 3-character analysis centre of the IGS long names
   std::string project = "OPS";    // 3 characters: OPS, MGX, ...
   std::string solution = "FIN";   // FIN, RAP, ...
+  AmbiguityOptions ambiguity;
   // From the "pod" section (and "ppp" defaults for the station model).
   static PodOptions fromConfig(const Config& root);
 };
@@ -97,6 +110,20 @@ struct PodIteration {
   std::size_t parameters = 0, observations = 0;
 };
 
+// Fixing rates over the arcs longer than pod.ar_min_arc_s (and, with a truth, wrong fixes).
+struct PodAmbiguityReport {
+  std::string mode = "float";
+  std::size_t arcs = 0;                  // phase arcs >= min arc
+  std::size_t wideLaneFixed = 0, narrowLaneFixed = 0;
+  std::size_t constraints = 0;           // independent integer constraints (between-satellite)
+  std::size_t stationsFixed = 0;         // station-system groups with >= 1 narrow-lane fixed
+  // Against the simulation truth (-1: no truth given): fixed integers that differ from the
+  // truth beyond the datum (one integer per satellite and per station-system).
+  long wideLaneWrong = -1, narrowLaneWrong = -1, truthArcs = -1;
+  std::map<std::string, double> wideLaneBias_cycles, narrowLaneBias_cycles;  // per satellite
+  double seconds = 0.0;
+};
+
 struct PodResult {
   std::string day;
   time::Epoch start, end;
@@ -112,6 +139,7 @@ struct PodResult {
   io::RinexClockData clocks;         // satellites and stations
   std::filesystem::path sp3File, clockFile, sinexFile, jsonFile;
   double peakRss_MB = 0.0;
+  PodAmbiguityReport ambiguity;
 };
 
 using PodProgress = std::function<void(const std::string& line)>;

@@ -225,6 +225,25 @@ double solveOnce(const SolveContext& ctx, const std::vector<Satellite>& sats,
   return d;
 }
 
+AmbiguityCovariance ambiguityCovariance(const SolveContext& ctx, const std::vector<Satellite>& sats,
+                                        const std::vector<Candidate>& cand) {
+  const Globals g = globalParameters(ctx, usageOf(ctx, sats, cand));
+  estim::SparseNormalEquations ne(g.ps);
+  ne.applyConstraints(g.ps);
+  std::vector<std::size_t> blockOf(ctx.epochs.size(), SIZE_MAX);
+  addEpochs(ctx, g, sats, cand, ne, blockOf);
+  estim::SparseSolveOptions so;
+  so.epochParameters = false;
+  AmbiguityCovariance out;
+  for (const auto& [a, idx] : g.ambIdx) {
+    out.arcs.push_back(a);
+    so.covarianceOf.push_back(static_cast<std::size_t>(idx));
+  }
+  if (out.arcs.empty()) return out;
+  out.covariance = ne.solve(so).covariance;
+  return out;
+}
+
 std::size_t screenOnce(const PppOptions& opt, std::vector<Candidate>& cand) {
   double sc = 0, sp = 0, rc = 0, rp = 0;
   std::size_t nc = 0, np = 0;

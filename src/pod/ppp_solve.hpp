@@ -2,6 +2,8 @@
 // PPP internals (pod/ppp.cpp): one least-squares solution on the used observations (normal
 // equations with the receiver clock, and in kinematic mode the position, pre-eliminated per
 // epoch, model-reference 5.7) and the residual screening. Not a public API.
+#include <Eigen/Core>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,6 +28,16 @@ struct SolveContext {
 double solveOnce(const SolveContext& ctx, const std::vector<Satellite>& sats,
                  const std::vector<Candidate>& cand, State& st, bool wantCovariance,
                  PppResult& res);
+
+// The covariance (m^2, sigma0^2 N^-1) of the float ambiguities of the used arcs at the current
+// linearisation, with the satellites fixed (the station's part of the normal equations: the
+// network's ambiguity resolution takes it per station). arcs: the arc ids, in matrix order.
+struct AmbiguityCovariance {
+  std::vector<int> arcs;
+  Eigen::MatrixXd covariance;
+};
+AmbiguityCovariance ambiguityCovariance(const SolveContext& ctx, const std::vector<Satellite>& sats,
+                                        const std::vector<Candidate>& cand);
 
 // One screening round on the converged linearisation: per kind, the normalised residual
 // r = |v| sqrt(p) and its RMS s over the used observations; per epoch the worst observation

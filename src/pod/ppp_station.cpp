@@ -336,6 +336,7 @@ PreparedStation readStation(const std::filesystem::path& observations, const Ppp
   SatelliteRegistry registry(source, tables, firstObs, rep);
   collectCandidates(pre, opt, registry, res, st.cand, st.epochs);
   st.sats = std::move(registry.satellites());
+  for (const auto& a : pre.arcs) st.arcs[a.arc] = a;
   res.first = st.epochs.front().t;
   res.last = st.epochs.back().t;
   res.epochs = st.epochs.size();

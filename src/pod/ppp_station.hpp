@@ -74,6 +74,7 @@ struct PreparedStation {
   std::vector<Satellite> sats;
   std::vector<Candidate> cand;           // sorted by epoch
   std::vector<EpochGeometry> epochs;
+  std::map<int, obs::ArcSummary> arcs;   // the preprocessing's arcs by id (MW means: wide-lane)
   // Phase 2.
   Eigen::Vector3d arpOffset = Eigen::Vector3d::Zero();  // ARP - marker, ITRS
   double zhd = 0.0;

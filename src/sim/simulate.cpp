@@ -428,6 +428,7 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
   ro.agency = "michi";
   ro.gzip = opt.gzip;
   nlohmann::json stationsJson = nlohmann::json::array(), events = nlohmann::json::array();
+  nlohmann::json ambiguities = nlohmann::json::object();
   for (std::size_t i = 0; i < stations.size(); ++i) {
     const auto p = w.path("obs", obsFileName(stations[i], scales, opt));
     io::writeRinexObs(p, res[i].rinex, scales, ro);
@@ -435,6 +436,7 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
     writeTroposphere(w, stations[i], res[i], grid);
     stationsJson.push_back(stationJson(stations[i], res[i], "obs/" + p.filename().string()));
     for (const auto& e : res[i].events) events.push_back(e);
+    ambiguities[stations[i].longName] = res[i].ambiguities;
     SimulatedStation s{stations[i].code, stations[i].longName, p, stations[i].position,
                        stations[i].antennaTypeRadome, stations[i].antennaModel, stations[i].blqSource,
                        res[i].rinex.epochs.size(), res[i].observations, res[i].slips, res[i].outliers,
@@ -446,6 +448,7 @@ SimulationSummary simulate(const SimulationInputs& in, const SimulationOptions& 
           {"seed", opt.seed}, {"start", iso(scales, opt.start)}, {"span_s", opt.span_s},
           {"interval_s", opt.interval_s}, {"stations", stationsJson}});
   w.json(w.path("truth", "events.json"), events);
+  w.json(w.path("truth", "ambiguities.json"), ambiguities);
   nlohmann::json satJson = nlohmann::json::object();
   for (const auto& s : sats.sats)
     satJson[s.prn] = {{"code_bias_m", s.codeBias_m}, {"phase_bias_cycles", {s.phaseBias1_cycles, s.phaseBias2_cycles}},

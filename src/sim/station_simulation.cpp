@@ -318,17 +318,21 @@ class StationSimulator {
     // New ambiguities at the start of a pass (the satellite not observed at the previous epoch).
     Ambiguity& amb = ambiguity_[c.sat];
     bool reacquired = false;  // a new ambiguity after earlier tracking: LLI bit 0 on the phases
-    if (c.epoch == 0 || amb.lastEpoch + 1 != c.epoch || !amb.started) {
+    const bool newPass = c.epoch == 0 || amb.lastEpoch + 1 != c.epoch || !amb.started;
+    if (newPass) {
       reacquired = amb.started;
       amb.n1 = std::round((clk - pclk + 2 * c.iono1_m) / l1) + static_cast<double>(rnd_.integer(-200, 200));
       amb.n2 = std::round((clk - pclk + 2 * iono2) / l2) + static_cast<double>(rnd_.integer(-200, 200));
       amb.started = true;
     }
     amb.lastEpoch = c.epoch;
-    if (auto it = slips_.find({c.sat, c.epoch}); it != slips_.end()) {
-      amb.n1 += it->second.first;
-      amb.n2 += it->second.second;
+    const auto slip = slips_.find({c.sat, c.epoch});
+    if (slip != slips_.end()) {
+      amb.n1 += slip->second.first;
+      amb.n2 += slip->second.second;
     }
+    if (newPass || slip != slips_.end())
+      res_.ambiguities.push_back({{"sat", s.prn}, {"from", iso(t_.grid.at(c.epoch))}, {"n1", amb.n1}, {"n2", amb.n2}});
     const auto [rb1, rb2] = phaseBias_cycles_.at(s.system);
     io::SatObs o;
     o.sat = s.prn;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -132,6 +133,46 @@ TEST(CliPod, SimulatedNetworkAgainstTruth) {
                                              (dir / "pod" / "products").string() + "/MIC0OPSFIN_20160440000_01D_05M_CLK.CLK " +
                                              (dir / "pod" / "products").string() + "/MIC0OPSFIN_20160440000_01D_01D_SOL.SNX");
   EXPECT_EQ(inspect.status, 0) << inspect.out;
+}
+
+// Integer ambiguity resolution on a simulated network (issue 11, acceptance 1 in small: 10
+// stations, GPS, 5 min): every fix checked against the simulator's integers
+// (truth/ambiguities.json), the fixed orbits against the truth beside the float ones.
+TEST(CliPod, SimulatedNetworkFixedAmbiguities) {
+  MICHI_REQUIRE_DATA(kPrev);
+  MICHI_REQUIRE_DATA(kDay);
+  MICHI_REQUIRE_DATA(kSinex);
+  const auto dir = michi::test::tempDir("cli_pod_ar");
+  const auto sim = michi::test::runMichi(
+      "simulate --truth-sp3 " + data(kPrev) + " " + data(kDay) + " --stations " + data(kSinex) +
+      " --sites BADG,BSHM,CORD,HOB2,IRKM,LHAZ,SAVO,TLSE,TOW2,USN7 --day 2016-044"
+      " --interval 300 --systems G --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const auto truth = dir / "sim" / "truth";
+  ASSERT_TRUE(std::filesystem::exists(truth / "ambiguities.json"));
+  std::map<std::string, nlohmann::json> runs;
+  for (const std::string mode : {"float", "fixed"}) {
+    const auto pod = michi::test::runMichi(
+        "pod --day 2016-044 --obs " + (dir / "sim" / "obs").string() + " --apriori " + data(kPrev) +
+        " --stations " + data(kSinex) + " --systems G --ambiguities " + mode + " --ambiguity-truth " +
+        (truth / "ambiguities.json").string() + " --reference-sp3 " + data(kDay) + " --reference-clk " +
+        (truth / "satellite_clocks.clk").string() + " --out " + (dir / mode).string());
+    ASSERT_EQ(pod.status, 0) << pod.out;
+    runs[mode] = readJson(dir / mode / "pod.json");
+  }
+  EXPECT_EQ(runs["float"]["ambiguities"]["mode"], "float");
+  const auto& a = runs["fixed"]["ambiguities"];
+  ASSERT_EQ(a["mode"], "fixed") << a;
+  EXPECT_GT(a["arcs"].get<int>(), 100) << a;
+  EXPECT_EQ(a["truth"]["arcs_found"], a["arcs"]) << a;
+  EXPECT_GT(a["wide_lane_fixed_fraction"].get<double>(), 0.95) << a;
+  EXPECT_GT(a["narrow_lane_fixed_fraction"].get<double>(), 0.80) << a;
+  EXPECT_LE(a["truth"]["wide_lane_wrong_fraction"].get<double>(), 0.005) << a;
+  EXPECT_LE(a["truth"]["narrow_lane_wrong_fraction"].get<double>(), 0.005) << a;
+  const auto orbit = [](const nlohmann::json& j) {
+    return j["validation"]["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>();
+  };
+  EXPECT_LT(orbit(runs["fixed"]), orbit(runs["float"])) << orbit(runs["fixed"]) << " vs " << orbit(runs["float"]);
 }
 
 TEST(CliPod, HelpAndBadInput) {

@@ -1,0 +1,302 @@
+#include "pod/ambiguity_resolution.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/error.hpp"
+#include "estim/lambda.hpp"
+#include "obs/gnss_signals.hpp"
+#include "pod/ppp_solve.hpp"
+
+namespace michi::pod::detail {
+
+namespace {
+
+// GPS and QZSS share L1/L2.
+constexpr double kF1 = obs::kFrequencyL1, kF2 = obs::kFrequencyL2;
+constexpr double kLambdaNl = obs::kSpeedOfLight / (kF1 + kF2);                 // 0.107 m
+constexpr double kKappa = obs::kSpeedOfLight * kF2 / (kF1 * kF1 - kF2 * kF2);  // m per N_w
+
+double fraction(double x) { return x - std::round(x); }
+
+// One phase arc longer than the minimum.
+struct Arc {
+  std::size_t station = 0, group = 0, sat = 0;  // group: station + system
+  int arc = 0;
+  std::string prn, start;  // start: ISO GPST of the arc's first epoch (file sampling)
+  double mw = 0.0, mwSigma = 0.0, y = 0.0;
+  long nw = 0;
+  bool wideLane = false, narrowLane = false;
+  long sd = 0;  // the fixed between-satellite narrow-lane integer (0 for the reference)
+};
+
+struct Network {
+  std::vector<Arc> arcs;
+  std::vector<std::string> prns;
+  std::size_t groups = 0;
+};
+
+Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& stations,
+                    const time::TimeScales& scales) {
+  Network net;
+  std::map<std::string, std::size_t> satOf;
+  std::map<std::pair<std::size_t, char>, std::size_t> groupOf;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const PreparedStation& p = *stations[s].prepared;
+    std::set<int> used;
+    for (const auto& c : p.cand)
+      if (c.modelled && c.phaseUsed) used.insert(c.arc);
+    for (int a : used) {
+      const auto it = p.arcs.find(a);
+      if (it == p.arcs.end() || !p.state.ambiguity_m.count(a)) continue;
+      const obs::ArcSummary& sum = it->second;
+      if (sum.last - sum.start < opt.ambiguity.minArc_s || sum.mwCount < 2) continue;
+      Arc arc;
+      arc.station = s;
+      arc.arc = a;
+      arc.prn = sum.sat;
+      arc.start = scales.iso(sum.start, time::TimeScale::GPST, 1);
+      arc.sat = satOf.emplace(sum.sat, satOf.size()).first->second;
+      arc.group = groupOf.emplace(std::make_pair(s, sum.sat[0]), groupOf.size()).first->second;
+      arc.mw = sum.mwMean_cycles;
+      arc.mwSigma = sum.mwStd_cycles / std::sqrt(static_cast<double>(sum.mwCount));
+      net.arcs.push_back(arc);
+    }
+  }
+  net.prns.resize(satOf.size());
+  for (const auto& [prn, i] : satOf) net.prns[i] = prn;
+  net.groups = groupOf.size();
+  return net;
+}
+
+// Wide-lane: biases from the MW means, then rounding.
+void fixWideLanes(const AmbiguityOptions& ar, Network& net, PodAmbiguityReport& rep) {
+  std::vector<std::tuple<std::size_t, std::size_t, double, double>> x;
+  for (const auto& a : net.arcs) x.emplace_back(a.group, a.sat, a.mw, 1.0 / std::max(a.mwSigma * a.mwSigma, 1e-4));
+  const FractionalBiases b = fractionalBiases(x, net.groups, net.prns.size());
+  for (auto& a : net.arcs) {
+    const double v = a.mw - b.receiver[a.group] + b.satellite[a.sat];
+    a.nw = std::lround(v);
+    a.wideLane = std::abs(fraction(v)) <= ar.wlMaxFraction && a.mwSigma <= ar.wlMaxSigma_cycles;
+    rep.wideLaneFixed += a.wideLane;
+  }
+  for (std::size_t s = 0; s < net.prns.size(); ++s) rep.wideLaneBias_cycles[net.prns[s]] = b.satellite[s];
+}
+
+// LAMBDA on one station-system group's between-satellite narrow-lane differences.
+void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& members, Network& net,
+              const std::vector<double>& satBias, const AmbiguityCovariance& cov,
+              std::vector<AmbiguityConstraint>& out) {
+  std::map<int, Eigen::Index> row;
+  for (std::size_t i = 0; i < cov.arcs.size(); ++i) row[cov.arcs[i]] = static_cast<Eigen::Index>(i);
+  std::vector<std::size_t> m;
+  for (std::size_t k : members)
+    if (row.count(net.arcs[k].arc)) m.push_back(k);
+  if (m.size() < 2) return;
+  const auto var = [&](std::size_t k) { return cov.covariance(row[net.arcs[k].arc], row[net.arcs[k].arc]); };
+  const std::size_t ref = *std::min_element(m.begin(), m.end(), [&](auto a, auto b) { return var(a) < var(b); });
+  std::vector<std::size_t> others;
+  for (std::size_t k : m)
+    if (k != ref) others.push_back(k);
+  const auto n = static_cast<Eigen::Index>(others.size());
+  const Arc& r = net.arcs[ref];
+  const double ur = r.y + satBias[r.sat];
+  const Eigen::Index jr = row[r.arc];
+  Eigen::VectorXd d(n);
+  Eigen::MatrixXd q(n, n);
+  const double l2 = kLambdaNl * kLambdaNl;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Arc& a = net.arcs[others[static_cast<std::size_t>(i)]];
+    d(i) = a.y + satBias[a.sat] - ur;
+    const Eigen::Index ji = row[a.arc];
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Eigen::Index jj = row[net.arcs[others[static_cast<std::size_t>(j)]].arc];
+      q(i, j) = (cov.covariance(ji, jj) - cov.covariance(ji, jr) - cov.covariance(jr, jj) + cov.covariance(jr, jr)) / l2;
+    }
+  }
+  const estim::PartialFix f = estim::partialFix(d, q, ar.ratio, ar.successRate);
+  if (f.fixedIndices.empty()) return;
+  net.arcs[ref].narrowLane = true;
+  net.arcs[ref].sd = 0;
+  for (std::size_t i = 0; i < f.fixedIndices.size(); ++i) {
+    Arc& a = net.arcs[others[static_cast<std::size_t>(f.fixedIndices[i])]];
+    a.narrowLane = true;
+    a.sd = std::lround(f.fixedValues(static_cast<Eigen::Index>(i)));
+    // u_a - u_ref = sd  <=>  B_a - B_ref = lambda (sd - n_sa + n_sref) + kappa (N_wa - N_wref).
+    AmbiguityConstraint c;
+    c.terms = {{a.station, a.arc, 1.0}, {r.station, r.arc, -1.0}};
+    c.value_m = kLambdaNl * (static_cast<double>(a.sd) - satBias[a.sat] + satBias[r.sat]) +
+                kKappa * static_cast<double>(a.nw - r.nw);
+    out.push_back(c);
+  }
+}
+
+// Narrow-lane: biases, then per station and system LAMBDA with partial fixing (2 threads).
+std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std::vector<NetworkStation>& stations,
+                                                Network& net, PodAmbiguityReport& rep) {
+  std::vector<std::tuple<std::size_t, std::size_t, double, double>> x;
+  for (auto& a : net.arcs) {
+    if (!a.wideLane) continue;
+    a.y = (stations[a.station].prepared->state.ambiguity_m.at(a.arc) - kKappa * static_cast<double>(a.nw)) / kLambdaNl;
+    x.emplace_back(a.group, a.sat, a.y, 1.0);
+  }
+  const FractionalBiases b = fractionalBiases(x, net.groups, net.prns.size());
+  for (std::size_t s = 0; s < net.prns.size(); ++s) rep.narrowLaneBias_cycles[net.prns[s]] = b.satellite[s];
+  std::vector<std::vector<std::size_t>> byStation(stations.size());
+  for (std::size_t k = 0; k < net.arcs.size(); ++k)
+    if (net.arcs[k].wideLane) byStation[net.arcs[k].station].push_back(k);
+  std::vector<AmbiguityConstraint> out;
+  std::mutex m;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t s = next++; s < stations.size(); s = next++) {
+      if (byStation[s].size() < 2) continue;
+      const PreparedStation& p = *stations[s].prepared;
+      const SolveContext ctx{opt.station, stations[s].name(), p.epochs, *p.bins, p.zhd};
+      const AmbiguityCovariance cov = ambiguityCovariance(ctx, p.sats, p.cand);
+      std::map<std::size_t, std::vector<std::size_t>> groups;
+      for (std::size_t k : byStation[s]) groups[net.arcs[k].group].push_back(k);
+      std::vector<AmbiguityConstraint> mine;
+      for (const auto& [g, members] : groups) fixGroup(opt.ambiguity, members, net, b.satellite, cov, mine);
+      std::lock_guard<std::mutex> lock(m);
+      out.insert(out.end(), mine.begin(), mine.end());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+// Fixed minus true integers e = k_sat + m_group for right fixes (the datum of undifferenced
+// fixing); k and m by alternating modes; the count of the others.
+long wrongBeyondDatum(const std::vector<std::tuple<std::size_t, std::size_t, long>>& e, std::size_t groups,
+                      std::size_t sats) {
+  std::vector<long> k(sats, 0), m(groups, 0);
+  const auto mode = [](const std::map<long, int>& h) {
+    return std::max_element(h.begin(), h.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  };
+  for (int round = 0; round < 5; ++round) {
+    std::vector<std::map<long, int>> hg(groups), hs(sats);
+    for (const auto& [g, s, v] : e) ++hg[g][v - k[s]];
+    for (std::size_t g = 0; g < groups; ++g)
+      if (!hg[g].empty()) m[g] = mode(hg[g]);
+    for (const auto& [g, s, v] : e) ++hs[s][v - m[g]];
+    for (std::size_t s = 0; s < sats; ++s)
+      if (!hs[s].empty()) k[s] = mode(hs[s]);
+  }
+  long wrong = 0;
+  for (const auto& [g, s, v] : e) wrong += v != k[s] + m[g];
+  return wrong;
+}
+
+// The wrong fixes against michi simulate's truth/ambiguities.json.
+void checkTruth(const std::string& file, const std::vector<NetworkStation>& stations, const Network& net,
+                PodAmbiguityReport& rep) {
+  std::ifstream in(file);
+  if (!in) throw Error(fmt::format("{}: cannot open the ambiguity truth (pod.ar_truth)", file));
+  nlohmann::json truth;
+  try {
+    in >> truth;
+  } catch (const std::exception& e) {
+    throw Error(fmt::format("{}: not JSON ({})", file, e.what()));
+  }
+  std::map<std::string, const nlohmann::json*> byStation;
+  for (const auto& [name, list] : truth.items()) byStation[name.substr(0, 4)] = &list;
+  std::vector<std::tuple<std::size_t, std::size_t, long>> wl, nl;
+  long found = 0;
+  for (const auto& a : net.arcs) {
+    const auto it = byStation.find(stations[a.station].name());
+    if (it == byStation.end()) continue;
+    const nlohmann::json* best = nullptr;
+    for (const auto& t : *it->second)
+      if (t.at("sat") == a.prn && t.at("from").get<std::string>() <= a.start) best = &t;
+    if (!best) continue;
+    ++found;
+    const auto n1 = std::lround(best->at("n1").get<double>()), n2 = std::lround(best->at("n2").get<double>());
+    if (a.wideLane) wl.emplace_back(a.group, a.sat, a.nw - (n1 - n2));
+    if (a.narrowLane) nl.emplace_back(a.group, a.sat, a.sd - n1);
+  }
+  rep.truthArcs = found;
+  rep.wideLaneWrong = wrongBeyondDatum(wl, net.groups, net.prns.size());
+  rep.narrowLaneWrong = wrongBeyondDatum(nl, net.groups, net.prns.size());
+}
+
+}  // namespace
+
+FractionalBiases fractionalBiases(const std::vector<std::tuple<std::size_t, std::size_t, double, double>>& x,
+                                  std::size_t receivers, std::size_t satellites) {
+  FractionalBiases b{std::vector<double>(receivers, 0.0), std::vector<double>(satellites, 0.0)};
+  std::vector<bool> active(x.size(), true);
+  const auto circularMean = [](const std::vector<Eigen::Vector2d>& acc, std::vector<double>& v) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (acc[i].norm() > 0.0) v[i] = std::atan2(acc[i](0), acc[i](1)) / (2.0 * M_PI);
+  };
+  for (int round = 0; round < 8; ++round) {
+    std::vector<Eigen::Vector2d> as(satellites, Eigen::Vector2d::Zero()), ar(receivers, Eigen::Vector2d::Zero());
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (!active[k]) continue;
+      const auto& [r, s, v, w] = x[k];
+      const double phi = 2.0 * M_PI * (b.receiver[r] - v);  // sat = rec - x (mod 1)
+      as[s] += w * Eigen::Vector2d(std::sin(phi), std::cos(phi));
+    }
+    circularMean(as, b.satellite);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      if (!active[k]) continue;
+      const auto& [r, s, v, w] = x[k];
+      const double phi = 2.0 * M_PI * (v + b.satellite[s]);  // rec = x + sat (mod 1)
+      ar[r] += w * Eigen::Vector2d(std::sin(phi), std::cos(phi));
+    }
+    circularMean(ar, b.receiver);
+    if (round >= 2)
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        const auto& [r, s, v, w] = x[k];
+        active[k] = std::abs(fraction(v - b.receiver[r] + b.satellite[s])) <= 0.3;
+      }
+  }
+  return b;
+}
+
+AmbiguityFixing resolveAmbiguities(const PodOptions& opt, const std::vector<NetworkStation>& stations,
+                                   const time::TimeScales& scales) {
+  const auto t0 = std::chrono::steady_clock::now();
+  AmbiguityFixing out;
+  PodAmbiguityReport& rep = out.report;
+  rep.mode = opt.ambiguity.mode;
+  Network net = collectArcs(opt, stations, scales);
+  rep.arcs = net.arcs.size();
+  fixWideLanes(opt.ambiguity, net, rep);
+  out.constraints = fixNarrowLanes(opt, stations, net, rep);
+  rep.constraints = out.constraints.size();
+  std::set<std::size_t> groups;
+  for (const auto& a : net.arcs)
+    if (a.narrowLane) {
+      ++rep.narrowLaneFixed;
+      groups.insert(a.group);
+    }
+  rep.stationsFixed = groups.size();
+  if (!opt.ambiguity.truth.empty()) checkTruth(opt.ambiguity.truth, stations, net, rep);
+  if (const char* dump = std::getenv("MICHI_AR_DUMP")) {  // diagnostics: one line per arc
+    std::ofstream o(dump);
+    for (const auto& a : net.arcs)
+      o << fmt::format("{} {} {} {:.4f} {:.4f} {} {} {:.4f} {} {}\n", stations[a.station].name(), a.prn, a.start, a.mw,
+                       a.mwSigma, a.nw, a.wideLane, a.y, a.narrowLane, a.sd);
+  }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace michi::pod::detail
