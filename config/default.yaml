@@ -157,9 +157,9 @@ pod:
   # Arcs shorter than this (s) stay float.
   ar_min_arc_s: 1800.0
   # Wide-lane: fixed where |MW mean - biases - integer| <= this (cycles) and the sigma of the
-  # arc's MW mean <= ar_wl_max_sigma_cycles.
+  # arc's MW mean <= ar_wl_max_sigma_cycles (0.15: rounding success 2 Phi(1/(2 sigma)) - 1 >= 0.999).
   ar_wl_max_fraction: 0.25
-  ar_wl_max_sigma_cycles: 0.1
+  ar_wl_max_sigma_cycles: 0.15
   # Narrow-lane validation: LAMBDA ratio (second best / best squared norm) and bootstrapped
   # success rate of the fixed subset (partial fixing drops the least precise until both pass).
   ar_ratio: 3.0

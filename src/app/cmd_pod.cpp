@@ -40,6 +40,7 @@ nlohmann::json ambiguityJson(const pod::PodAmbiguityReport& a) {
   j["conditions"] = a.constraints;
   j["station_systems_fixed"] = a.stationsFixed;
   j["seconds"] = a.seconds;
+  j["narrow_lane_float_scatter_cycles"] = a.narrowLaneScatter_cycles;
   if (a.truthArcs >= 0)
     j["truth"] = {{"arcs_found", a.truthArcs},
                   {"wide_lane_wrong", a.wideLaneWrong},

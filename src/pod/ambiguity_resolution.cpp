@@ -97,7 +97,7 @@ void fixWideLanes(const AmbiguityOptions& ar, Network& net, PodAmbiguityReport& 
 
 // LAMBDA on one station-system group's between-satellite narrow-lane differences.
 void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& members, Network& net,
-              const std::vector<double>& satBias, const AmbiguityCovariance& cov,
+              const std::vector<double>& satBias, const AmbiguityCovariance& cov, double scatter,
               std::vector<AmbiguityConstraint>& out) {
   std::map<int, Eigen::Index> row;
   for (std::size_t i = 0; i < cov.arcs.size(); ++i) row[cov.arcs[i]] = static_cast<Eigen::Index>(i);
@@ -126,6 +126,14 @@ void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& member
       q(i, j) = (cov.covariance(ji, jj) - cov.covariance(ji, jr) - cov.covariance(jr, jj) + cov.covariance(jr, jr)) / l2;
     }
   }
+  // Calibration: the formal covariance scaled so that its median sigma of a difference is the
+  // network's empirical one (sqrt(2) x the scatter of the corrected floats), never below 1;
+  // the relative precision of the arcs is kept.
+  std::vector<double> sig(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) sig[static_cast<std::size_t>(i)] = std::sqrt(q(i, i));
+  std::nth_element(sig.begin(), sig.begin() + n / 2, sig.end());
+  const double scale = std::sqrt(2.0) * scatter / std::max(sig[static_cast<std::size_t>(n / 2)], 1e-6);
+  if (scale > 1.0) q *= scale * scale;
   const estim::PartialFix f = estim::partialFix(d, q, ar.ratio, ar.successRate);
   if (f.fixedIndices.empty()) return;
   net.arcs[ref].narrowLane = true;
@@ -154,6 +162,18 @@ std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std
   }
   const FractionalBiases b = fractionalBiases(x, net.groups, net.prns.size());
   for (std::size_t s = 0; s < net.prns.size(); ++s) rep.narrowLaneBias_cycles[net.prns[s]] = b.satellite[s];
+  // The scatter of the bias-corrected floats about integers (robust: 1.4826 MAD) is the float
+  // ambiguities' real error, which the station's covariance (satellites held fixed) does not
+  // have: orbit and satellite clock errors. It calibrates that covariance (fixGroup).
+  std::vector<double> f;
+  for (const auto& [g, s, v, w] : x) f.push_back(std::abs(fraction(v - b.receiver[g] + b.satellite[s])));
+  std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2), f.end());
+  const double scatter = f.empty() ? 0.0 : 1.4826 * f[f.size() / 2];
+  rep.narrowLaneScatter_cycles = scatter;
+  // Floats that scatter by more than 0.2 cycle (robust) are not fixed at all: a uniform-looking
+  // fraction (0.29) means the float solution cannot tell the integers (measured on a 10-station
+  // network, 0.24: 9 of 45 fixes wrong).
+  if (scatter > 0.2) return {};
   std::vector<std::vector<std::size_t>> byStation(stations.size());
   for (std::size_t k = 0; k < net.arcs.size(); ++k)
     if (net.arcs[k].wideLane) byStation[net.arcs[k].station].push_back(k);
@@ -169,7 +189,7 @@ std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std
       std::map<std::size_t, std::vector<std::size_t>> groups;
       for (std::size_t k : byStation[s]) groups[net.arcs[k].group].push_back(k);
       std::vector<AmbiguityConstraint> mine;
-      for (const auto& [g, members] : groups) fixGroup(opt.ambiguity, members, net, b.satellite, cov, mine);
+      for (const auto& [g, members] : groups) fixGroup(opt.ambiguity, members, net, b.satellite, cov, scatter, mine);
       std::lock_guard<std::mutex> lock(m);
       out.insert(out.end(), mine.begin(), mine.end());
     }

@@ -39,7 +39,7 @@ struct AmbiguityOptions {
   std::string mode = "float";        // "float" or "fixed"
   double minArc_s = 1800.0;          // arcs shorter than this stay float
   double wlMaxFraction = 0.25;       // |MW - bias - integer| that fixes a wide-lane (cycles)
-  double wlMaxSigma_cycles = 0.1;    // sigma of the arc's MW mean that fixes it
+  double wlMaxSigma_cycles = 0.15;   // sigma of the arc's MW mean that fixes it
   double ratio = 3.0;                // LAMBDA ratio test
   double successRate = 0.999;        // bootstrapped success rate of the fixed set
   double constraintSigma_m = 1.0e-4; // the integers as constraints in the normal equations
@@ -121,6 +121,7 @@ struct PodAmbiguityReport {
   // truth beyond the datum (one integer per satellite and per station-system).
   long wideLaneWrong = -1, narrowLaneWrong = -1, truthArcs = -1;
   std::map<std::string, double> wideLaneBias_cycles, narrowLaneBias_cycles;  // per satellite
+  double narrowLaneScatter_cycles = 0.0;  // robust scatter of the corrected floats about integers
   double seconds = 0.0;
 };
 

@@ -199,27 +199,36 @@ void storeCovariance(const SolveContext& ctx, const Globals& g, const estim::Spa
   }
 }
 
+// The normal equations of one station at the current linearisation.
+struct StationNormals {
+  Globals g;
+  estim::SparseNormalEquations ne;
+  std::vector<std::size_t> blockOf;  // epoch -> its epoch block (SIZE_MAX: none)
+  StationNormals(const SolveContext& ctx, const std::vector<Satellite>& sats, const std::vector<Candidate>& cand)
+      : g(globalParameters(ctx, usageOf(ctx, sats, cand))), ne(g.ps), blockOf(ctx.epochs.size(), SIZE_MAX) {
+    ne.applyConstraints(g.ps);
+    addEpochs(ctx, g, sats, cand, ne, blockOf);
+  }
+};
+
 }  // namespace
 
 double solveOnce(const SolveContext& ctx, const std::vector<Satellite>& sats,
                  const std::vector<Candidate>& cand, State& st, bool wantCovariance,
                  PppResult& res) {
   const auto ts = Clock::now();
-  const Globals g = globalParameters(ctx, usageOf(ctx, sats, cand));
-  estim::SparseNormalEquations ne(g.ps);
-  ne.applyConstraints(g.ps);
-  std::vector<std::size_t> blockOf(ctx.epochs.size(), SIZE_MAX);
-  addEpochs(ctx, g, sats, cand, ne, blockOf);
+  StationNormals n(ctx, sats, cand);
+  const Globals& g = n.g;
   estim::SparseSolveOptions so;
   if (wantCovariance) {
     if (g.posIdx >= 0) so.covarianceOf = {0, 1, 2};
     for (std::size_t b = 0; b < g.ztdIdx.size(); ++b)
       if (g.ztdIdx[b] >= 0) so.covarianceOf.push_back(static_cast<std::size_t>(g.ztdIdx[b]));
   }
-  const estim::SparseSolution sol = ne.solve(so);
+  const estim::SparseSolution sol = n.ne.solve(so);
   res.parameters = sol.parameters;
   res.sigma0 = sol.sigma0;
-  const double d = applyCorrections(ctx, g, blockOf, sol, st);
+  const double d = applyCorrections(ctx, g, n.blockOf, sol, st);
   if (wantCovariance) storeCovariance(ctx, g, sol, st, res);
   res.solveSeconds += secondsSince(ts);
   return d;
@@ -227,20 +236,16 @@ double solveOnce(const SolveContext& ctx, const std::vector<Satellite>& sats,
 
 AmbiguityCovariance ambiguityCovariance(const SolveContext& ctx, const std::vector<Satellite>& sats,
                                         const std::vector<Candidate>& cand) {
-  const Globals g = globalParameters(ctx, usageOf(ctx, sats, cand));
-  estim::SparseNormalEquations ne(g.ps);
-  ne.applyConstraints(g.ps);
-  std::vector<std::size_t> blockOf(ctx.epochs.size(), SIZE_MAX);
-  addEpochs(ctx, g, sats, cand, ne, blockOf);
+  StationNormals n(ctx, sats, cand);
   estim::SparseSolveOptions so;
   so.epochParameters = false;
   AmbiguityCovariance out;
-  for (const auto& [a, idx] : g.ambIdx) {
+  for (const auto& [a, idx] : n.g.ambIdx) {
     out.arcs.push_back(a);
     so.covarianceOf.push_back(static_cast<std::size_t>(idx));
   }
   if (out.arcs.empty()) return out;
-  out.covariance = ne.solve(so).covariance;
+  out.covariance = n.ne.solve(so).covariance;
   return out;
 }
 
