@@ -116,7 +116,7 @@ ppp:
 # and phase of a station network; paper Table 5). The station model (troposphere pieces,
 # gradients, weighting, screening factor, preprocessing gaps) follows the ppp section.
 pod:
-  # Arc length in hours (24: the day; 30 = 3 + 24 + 3 h needs the neighbour days' RINEX).
+  # Arc length in hours: 24 (the day) or 30 = 3 + 24 + 3 h (the neighbour days' RINEX; products stay 24 h).
   arc_h: 24
   # Processing interval (s): the network epochs of the clocks and the products.
   interval_s: 300.0

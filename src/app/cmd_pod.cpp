@@ -9,6 +9,7 @@
 #include "app/table.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "app/pod_overlap.hpp"
 #include "pod/network_pod.hpp"
 #include "report/clock_comparison.hpp"
 #include "report/clock_fit.hpp"
@@ -22,8 +23,8 @@ struct PodArgs {
   std::string day, out = "out/pod", json, sats;
   std::vector<std::string> obs, apriori, atx;
   std::string stations, blq;
-  std::vector<std::string> refSp3, refClk;
-  double interval = 0, mask = -1;
+  std::vector<std::string> refSp3, refClk, previous;
+  double interval = 0, mask = -1, arc = 0;
   std::string systems;
 };
 
@@ -82,7 +83,9 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["phase_rms_m"] = r.phaseRms_m;
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;
+  j["arc_h"] = r.arc_h;
   j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()}, {"stations", r.sinexFile.string()}};
+  if (!r.arcSp3File.empty()) j["products"]["arc_orbits"] = r.arcSp3File.string();
   j["steps"] = nlohmann::json::array();
   for (const auto& s : r.steps) j["steps"].push_back({{"name", s.name}, {"seconds", s.seconds}, {"counts", s.counts}});
   j["iterations"] = nlohmann::json::array();
@@ -149,6 +152,9 @@ void printSummary(const pod::PodResult& r) {
                            "(+{} epoch parameters pre-eliminated), sigma0 {:.3f}\n",
                            r.day, used, r.stations.size() - used, r.observations, r.parameters,
                            r.epochParameters, r.sigma0);
+  if (r.arc_h != 24.0)
+    std::cout << fmt::format("arc of {:.1f} h (products of the day: 24 h; the whole arc: {})\n", r.arc_h,
+                             r.arcSp3File.string());
   Table steps({"step", "s"});
   for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds)});
   steps.print(std::cout);
@@ -276,21 +282,24 @@ void addPodCommand(CLI::App& app, Context& ctx) {
   auto a = std::make_shared<PodArgs>();
   cmd->add_option("--day", a->day, "The day, YYYY-DDD (GPST)")->required();
   cmd->add_option("--obs", a->obs, "RINEX observation files or folders of them (one station per file)")->required();
-  cmd->add_option("--apriori", a->apriori, "A priori orbits: SP3 (a previous day's product, fitted and propagated)")->required();
+  cmd->add_option("--apriori", a->apriori, "A priori orbits: SP3 (a previous day's product, a perturbed truth) or RINEX navigation files (GPS/QZSS LNAV broadcast orbits and clocks, sampled every 5 min), told apart by content; fitted and propagated")->required();
   cmd->add_option("--atx", a->atx, "Antenna files (ANTEX/NGS) (default: pod.antennas)");
   cmd->add_option("--stations", a->stations, "SINEX station coordinates (default: pod.stations; 'none')");
   cmd->add_option("--blq", a->blq, "Ocean loading BLQ (default: pod.ocean_loading)");
   cmd->add_option("--sats", a->sats, "Satellites, e.g. G01,G02 (default: every satellite of pod.systems)");
+  cmd->add_option("--arc", a->arc, "Arc length in hours: 24, or 30 = 3+24+3 h from the neighbour days' RINEX in --obs (default: pod.arc_h); products stay 24 h, the whole arc goes to OUT/products/arc/");
   cmd->add_option("--interval", a->interval, "Processing interval in s (default: pod.interval_s)");
   cmd->add_option("--elevation-mask", a->mask, "Elevation mask in degrees (default: pod.elevation_mask_deg)");
   cmd->add_option("--systems", a->systems, "Systems, e.g. G or GJ (default: pod.systems)");
   cmd->add_option("--reference-sp3", a->refSp3, "Reference orbits (SP3) to compare the products with (Helmert + R/A/C)");
   cmd->add_option("--reference-clk", a->refClk, "Reference clocks (RINEX clock; default: the reference SP3 clocks)");
+  cmd->add_option("--previous", a->previous, "The previous day's run (its folder, products/arc/ or SP3 files): report the orbit overlap of the two arcs (R/A/C, 3D RMS per satellite, median per system) in pod.json and here");
   cmd->add_option("--out", a->out, "Output folder (products in OUT/products, pod.json in OUT)");
   cmd->add_option("--json", a->json, "Also write the result JSON here ('-': stdout; default OUT/pod.json)");
   cmd->callback([&ctx, a] {
     pod::PodOptions opt = pod::PodOptions::fromConfig(ctx.config());
     if (a->interval > 0) opt.station.interval_s = a->interval;
+    if (a->arc > 0) opt.arc_h = a->arc;
     if (a->mask >= 0) opt.station.elevationMask_deg = a->mask;
     if (!a->systems.empty()) opt.station.systems = a->systems;
     const Config podCfg = ctx.config().section("pod");
@@ -323,12 +332,19 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     const Validation val = validate(r, *a, ctx);
     nlohmann::json j = podJson(r, scales);
     j["validation"] = validationJson(val);
+    std::optional<PodOverlap> overlap;
+    if (!a->previous.empty()) {
+      const auto catalogue = attitude::SatelliteCatalogue::fromFile(attitude::SatelliteCatalogue::defaultPath(), scales);
+      overlap = podOverlap(r.arcOrbits, a->previous, report::OrbitComparisonOptions::fromConfig(ctx.config()), catalogue, scales);
+      j["overlap"] = overlapJson(*overlap, scales);
+    }
     const std::string jsonPath = a->json.empty() ? (std::filesystem::path(a->out) / "pod.json").string() : a->json;
     if (jsonPath != "-" && jsonPath != (std::filesystem::path(a->out) / "pod.json").string())
       writeFileAtomically(std::filesystem::path(a->out) / "pod.json", j.dump(2) + "\n");
     emitReport(jsonPath, [&] { return j; }, [&] {
       printSummary(r);
       printValidation(val);
+      if (overlap) printOverlap(*overlap, scales);
     });
   });
 }

@@ -1,6 +1,7 @@
 #include "pod/network_pod.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
@@ -23,11 +24,14 @@
 #include "io/sinex.hpp"
 #include "io/sinex_writer.hpp"
 #include "obs/gnss_signals.hpp"
+#include "pod/arc_inputs.hpp"
+#include "pod/broadcast_apriori.hpp"
 #include "pod/network_normals.hpp"
 #include "pod/network_orbits.hpp"
 #include "pod/ppp_solve.hpp"
 #include "pod/ppp_station.hpp"
 #include "pod/precise_orbit.hpp"
+#include "time/calendar.hpp"
 
 namespace michi::pod {
 
@@ -98,26 +102,6 @@ std::string stationOfFile(const std::filesystem::path& p) {
   return n;
 }
 
-// One file per station: the largest of several (a full day before a cut-down window); the
-// others are reported.
-std::vector<std::filesystem::path> onePerStation(const std::vector<std::filesystem::path>& files,
-                                                 std::vector<std::string>& warnings) {
-  std::map<std::string, std::vector<std::filesystem::path>> by;
-  for (const auto& f : files) by[stationOfFile(f)].push_back(f);
-  std::vector<std::filesystem::path> out;
-  for (auto& [sta, fs] : by) {
-    std::sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) {
-      std::error_code ea, eb;
-      return std::filesystem::file_size(a, ea) > std::filesystem::file_size(b, eb);
-    });
-    out.push_back(fs.front());
-    for (std::size_t i = 1; i < fs.size(); ++i)
-      warnings.push_back(fmt::format("{}: {} left out, {} is the larger file of the station", sta,
-                                     fs[i].string(), fs.front().filename().string()));
-  }
-  return out;
-}
-
 struct Tables {
   io::AntennaCatalogue antennas;
   std::optional<attitude::SatelliteCatalogue> catalogue;
@@ -125,14 +109,48 @@ struct Tables {
   std::optional<std::map<std::string, io::OceanLoadingCoefficients>> blq;
 };
 
-// The a priori orbits and clocks: the dynamic model fitted to the a priori SP3 positions and
-// propagated over the arc (2 threads), clocks from the SP3 clock records.
+// The a priori SP3 files, or the broadcast orbits of RINEX navigation files sampled over the
+// arc as one SP3 (pod/broadcast_apriori.hpp); the kind is told by content, not by name.
+std::vector<io::Sp3Data> aprioriFiles(const PodInputs& in, const PodOptions& opt,
+                                      const io::AntennaCatalogue& antennas,
+                                      const NetworkOrbits& orbits, const time::TimeScales& scales,
+                                      PodResult& res, StepTimer& step, bool& broadcast) {
+  std::vector<std::filesystem::path> nav;
+  std::vector<io::Sp3Data> files;
+  for (const auto& f : in.apriori) {
+    if (isNavigationFile(f)) nav.push_back(f);
+    else files.push_back(io::readSp3(f, scales, io::Sp3Mode::Lenient));
+  }
+  broadcast = !nav.empty();
+  if (nav.empty()) return files;
+  if (!files.empty())
+    throw Error("pod --apriori: give either SP3 files or RINEX navigation files, not both");
+  BroadcastSampling smp;
+  smp.from = orbits.arcStart();
+  smp.to = orbits.arcStart() + opt.arc_h * 3600.0;
+  smp.interval_s = 300.0;
+  smp.systems = opt.station.systems;
+  smp.antennas = &antennas;
+  BroadcastApriori b = broadcastApriori(nav, smp, scales);
+  for (auto& w : b.warnings) res.warnings.push_back("broadcast a priori: " + w);
+  if (!b.withoutPco.empty())
+    res.warnings.push_back(fmt::format("broadcast a priori: no ANTEX PCO for {}: antenna phase centre kept "
+                                       "(~1 m radial a priori error, estimated)", fmt::join(b.withoutPco, " ")));
+  step.count("broadcast ephemerides", static_cast<double>(b.ephemerides));
+  step.count("unhealthy ephemerides", static_cast<double>(b.unhealthy));
+  files.push_back(std::move(b.orbits));
+  return files;
+}
+
+// The a priori orbits and clocks: the dynamic model fitted to the a priori SP3 (or sampled
+// broadcast) positions and propagated over the arc (2 threads), clocks from their clock records.
 void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& config,
                    const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
-                   NetworkOrbits& orbits, PodResult& res, StepTimer& step) {
+                   const io::AntennaCatalogue& antennas, NetworkOrbits& orbits, PodResult& res,
+                   StepTimer& step) {
   const auto& scales = env.timeScales();
-  std::vector<io::Sp3Data> files;
-  for (const auto& f : in.apriori) files.push_back(io::readSp3(f, scales, io::Sp3Mode::Lenient));
+  bool broadcast = false;
+  std::vector<io::Sp3Data> files = aprioriFiles(in, opt, antennas, orbits, scales, res, step, broadcast);
   std::vector<const io::Sp3Data*> ptr;
   for (const auto& f : files) ptr.push_back(&f);
   std::sort(ptr.begin(), ptr.end(), [](auto* a, auto* b) { return a->header.firstEpoch < b->header.firstEpoch; });
@@ -169,8 +187,18 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
     try {
       SatelliteDynamics ad = factory.make(prn, smp.front().epoch, orbits.arcEnd() + 600.0, srp);
       SatelliteDynamics bd = factory.make(prn, orbits.arcStart() - 600.0, orbits.arcEnd() + 600.0, srp);
+      std::vector<double> nominal;
+      for (Eigen::Index k = 0; k < bd.forces.parameterCount(); ++k) nominal.push_back(bd.forces.parameter(k).value);
       NetworkOrbits one(orbits.grid(), env, fit.propagation);
       one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas);
+      // The fit to broadcast orbits does not determine the constrained force parameters (their
+      // values absorb the broadcast errors, metres): constrain them about the model's nominal
+      // values instead, starting from the fitted ones (pod.parameter_sigmas).
+      if (broadcast) {
+        NetworkSatellite& ns = one.satellites().at(prn);
+        for (std::size_t k = 0; k < ns.estimated.size(); ++k)
+          if (ns.forceSigma[k] > 0) ns.forceApriori[k] = nominal[ns.estimated[k]];
+      }
       std::lock_guard<std::mutex> lock(m);
       orbits.satellites()[prn] = std::move(one.satellites().at(prn));
     } catch (const Error& e) {
@@ -190,7 +218,7 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
 
 // Reads and preprocesses every station (2 threads); stations that cannot be used are reported
 // and left out.
-std::vector<NetworkStation> prepareStations(const std::vector<std::filesystem::path>& files,
+std::vector<NetworkStation> prepareStations(const std::vector<std::vector<std::filesystem::path>>& files,
                                             const PodOptions& opt, const Tables& tables,
                                             const PodInputs& in, const NetworkOrbits& orbits,
                                             const force::EnvironmentProvider& env, PodResult& res,
@@ -219,7 +247,7 @@ std::vector<NetworkStation> prepareStations(const std::vector<std::filesystem::p
       errors[i] = e.what();
       ns.prepared.reset();
     }
-    step.say(fmt::format("  station {} ({}/{}){}", stationOfFile(files[i]), ++done, files.size(),
+    step.say(fmt::format("  station {} ({}/{}){}", stationOfFile(files[i].front()), ++done, files.size(),
                          errors[i].empty() ? "" : ": left out: " + errors[i]));
   });
   // The same station (4-character marker name) in two files: the first is used.
@@ -228,15 +256,15 @@ std::vector<NetworkStation> prepareStations(const std::vector<std::filesystem::p
     if (!all[i].prepared) continue;
     const auto [it, inserted] = firstOf.emplace(all[i].name(), i);
     if (inserted) continue;
-    errors[i] = fmt::format("station {} is already given by {}", all[i].name(), files[it->second].filename().string());
+    errors[i] = fmt::format("station {} is already given by {}", all[i].name(), files[it->second].front().filename().string());
     all[i].prepared.reset();
   }
   std::vector<NetworkStation> out;
   for (std::size_t i = 0; i < files.size(); ++i) {
     if (!all[i].prepared) {
       PodStationResult r;
-      r.station.station = stationOfFile(files[i]);
-      r.skip = fmt::format("{}: {}", files[i].filename().string(), errors[i]);
+      r.station.station = stationOfFile(files[i].front());
+      r.skip = fmt::format("{}: {}", files[i].front().filename().string(), errors[i]);
       res.stations.push_back(r);
       res.warnings.push_back(fmt::format("station {} left out: {}", r.station.station, r.skip));
       continue;
@@ -377,12 +405,13 @@ std::string productName(const PodOptions& o, int year, int doy, const std::strin
 // The orbit product: ITRF positions and velocities of the used satellites at the network epochs
 // of the day, with the estimated clocks (SP3-d; 999999.999999 where not estimated).
 io::Sp3Data orbitProduct(const PodOptions& opt, const NetworkOrbits& orbits,
-                         const force::EnvironmentProvider& env, const PodResult& res) {
+                         const force::EnvironmentProvider& env, const PodResult& res,
+                         const time::Epoch& from, const time::Epoch& to) {
   io::Sp3Data out;
   auto& h = out.header;
   h.version = 'd';
   h.hasVelocities = true;
-  h.firstEpoch = orbits.arcStart();
+  h.firstEpoch = std::max(from, orbits.arcStart());
   h.interval_s = orbits.grid().interval_s;
   h.dataUsed = "u+U";
   h.coordinateSystem = "IGS20";
@@ -397,6 +426,7 @@ io::Sp3Data orbitProduct(const PodOptions& opt, const NetworkOrbits& orbits,
   h.fileType = "M";
   for (std::size_t k = 0; k < orbits.grid().count; ++k) {
     const time::Epoch t = orbits.grid().at(k);
+    if (t < from || !(t < to)) continue;
     io::Sp3Epoch ep;
     ep.time = t;
     const frames::EarthRotation rot(t, env.at(t).eop);
@@ -419,7 +449,9 @@ io::Sp3Data orbitProduct(const PodOptions& opt, const NetworkOrbits& orbits,
 // The clock product (RINEX clock 3.04): AS records of the satellites and AR records of the
 // stations at the network epochs where they were estimated.
 io::RinexClockData clockProduct(const PodOptions& opt, const NetworkOrbits& orbits,
-                                const std::vector<NetworkStation>& stations) {
+                                const std::vector<NetworkStation>& stations,
+                                const time::Epoch& from, const time::Epoch& to) {
+  auto inDay = [&](const time::Epoch& t) { return !(t < from) && t < to; };
   io::RinexClockData c;
   auto& h = c.header;
   h.version = 3.04;
@@ -434,7 +466,7 @@ io::RinexClockData clockProduct(const PodOptions& opt, const NetworkOrbits& orbi
   for (const auto& [prn, s] : orbits.satellites()) {
     if (!s.skip.empty()) continue;
     for (std::size_t k = 0; k < orbits.grid().count; ++k)
-      if (s.clockEstimated[k]) c.satellites[prn].push_back({orbits.grid().at(k), s.clock_m[k] / kC, std::nullopt, std::nullopt, 0});
+      if (s.clockEstimated[k] && inDay(orbits.grid().at(k))) c.satellites[prn].push_back({orbits.grid().at(k), s.clock_m[k] / kC, std::nullopt, std::nullopt, 0});
   }
   for (const auto& s : stations) {
     const auto& p = *s.prepared;
@@ -444,7 +476,7 @@ io::RinexClockData clockProduct(const PodOptions& opt, const NetworkOrbits& orbi
     h.stations.push_back(rs);
     auto& v = c.stations[s.name()];
     for (std::size_t e = 0; e < p.epochs.size(); ++e)
-      if (p.state.clockSet[e]) v.push_back({p.epochs[e].t, p.state.clock_m[e] / kC, std::nullopt, std::nullopt, 0});
+      if (p.state.clockSet[e] && inDay(p.epochs[e].t)) v.push_back({p.epochs[e].t, p.state.clock_m[e] / kC, std::nullopt, std::nullopt, 0});
   }
   return c;
 }
@@ -537,36 +569,44 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   res.day = in.day;
   const auto [year, doy] = parseDay(in.day);
   const auto& scales = env.timeScales();
+  if (opt.arc_h < 24.0 || opt.arc_h > 48.0) throw Error(fmt::format("pod.arc_h {}: expected 24 .. 48 h (3+24+3: 30)", opt.arc_h));
+  if (in.observations.empty()) throw Error("pod: no observation files");
+  const time::Epoch dayStart = scales.fromYearDoy(year, doy, 0.0, time::TimeScale::GPST);
+  // The arc the files cover (pod/arc_inputs.hpp): 24 h, or 3+24+3 h with the neighbour days.
+  const ArcSelection arc = selectArcFiles(in.observations, dayStart, opt.arc_h, opt.station.interval_s, scales);
   EpochGrid grid;
-  grid.t0 = scales.fromYearDoy(year, doy, 0.0, time::TimeScale::GPST);
+  grid.t0 = arc.start;
   grid.interval_s = opt.station.interval_s;
-  grid.count = static_cast<std::size_t>(std::llround(opt.arc_h * 3600.0 / grid.interval_s));
+  grid.count = static_cast<std::size_t>(std::llround((arc.end - arc.start) / grid.interval_s));
   res.start = grid.t0;
   res.end = grid.at(grid.count - 1);
-  if (opt.arc_h != 24.0) throw Error("pod.arc_h: only 24 h arcs are implemented so far");
+  res.arc_h = arc.hours();
   PodOptions o = opt;
-  o.station.from = grid.t0;
-  o.station.to = grid.t0 + opt.arc_h * 3600.0;
+  o.station.from = arc.start;
+  o.station.to = arc.end;
   orbit::PropagationOptions prop;
   prop.rtol = config.section("fit").getDouble("rtol");
   NetworkOrbits orbits(grid, env, prop);
   Tables tables;
-  std::vector<std::filesystem::path> files;
+  std::vector<std::vector<std::filesystem::path>> files;
   {
     StepTimer step(res, "inputs", progress);
-    if (in.observations.empty()) throw Error("pod: no observation files");
-    if (in.apriori.empty()) throw Error("pod: no a priori orbits (--apriori SP3...)");
-    files = onePerStation(in.observations, res.warnings);
+    if (in.apriori.empty()) throw Error("pod: no a priori orbits (--apriori SP3 or RINEX navigation files)");
+    for (const auto& [sta, f] : arc.stations) files.push_back(f);
+    res.warnings.insert(res.warnings.end(), arc.warnings.begin(), arc.warnings.end());
+    step.count("arc hours", res.arc_h);
     for (const auto& f : in.antennas) tables.antennas.add(io::readAntennaFile(f));
     tables.catalogue = attitude::SatelliteCatalogue::fromFile(attitude::SatelliteCatalogue::defaultPath(), scales);
     if (!in.sinex.empty()) tables.sinex = io::readSinex(in.sinex);
     if (!in.blq.empty()) tables.blq = io::readBlq(in.blq);
-    step.count("observation files", static_cast<double>(files.size()));
+    std::size_t nfiles = 0;
+    for (const auto& f : files) nfiles += f.size();
+    step.count("observation files", static_cast<double>(nfiles));
     step.count("antennas", static_cast<double>(tables.antennas.size()));
   }
   {
     StepTimer step(res, "a priori orbits", progress);
-    aprioriOrbits(in, o, config, dataDir, env, orbits, res, step);
+    aprioriOrbits(in, o, config, dataDir, env, tables.antennas, orbits, res, step);
   }
   std::vector<NetworkStation> stations;
   {
@@ -582,8 +622,8 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   {
     StepTimer step(res, "products", progress);
     statistics(o, orbits, stations, res);
-    res.orbits = orbitProduct(o, orbits, env, res);
-    res.clocks = clockProduct(o, orbits, stations);
+    res.orbits = orbitProduct(o, orbits, env, res, dayStart, dayStart + 86400.0);
+    res.clocks = clockProduct(o, orbits, stations, dayStart, dayStart + 86400.0);
     const std::filesystem::path dir = in.out / "products";
     std::filesystem::create_directories(dir);
     // The sampling code of the long name: "05M", "30S" (IGS guidelines).
@@ -592,6 +632,19 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     res.sp3File = dir / productName(o, year, doy, smp, "ORB", "SP3");
     res.clockFile = dir / productName(o, year, doy, smp, "CLK", "CLK");
     io::writeSp3(res.sp3File, res.orbits, scales);
+    if (arc.start < dayStart || dayStart + 86400.0 < arc.end) {
+      // The whole arc, for overlaps with the neighbour days' arcs (IGS long name of its start
+      // and length, e.g. MIC0OPSFIN_20201762100_30H_05M_ORB.SP3).
+      const time::CivilTime c0 = scales.toCivil(arc.start, time::TimeScale::GPST);
+      std::filesystem::create_directories(dir / "arc");
+      res.arcSp3File = dir / "arc" / fmt::format("{}0{}{}_{:04d}{:03d}{:02d}{:02d}_{:02d}H_{}_ORB.SP3", o.centre, o.project,
+                                                 o.solution, c0.year, time::dayOfYear(c0.year, c0.month, c0.day),
+                                                 c0.hour, c0.minute, static_cast<int>(std::lround(res.arc_h)), smp);
+      res.arcOrbits = orbitProduct(o, orbits, env, res, arc.start, arc.end);
+      io::writeSp3(res.arcSp3File, res.arcOrbits, scales);
+    } else {
+      res.arcOrbits = res.orbits;
+    }
     io::writeRinexClock(res.clockFile, res.clocks, scales, 3.04);
     res.sinexFile = dir / productName(o, year, doy, "01D", "SOL", "SNX");
     io::writeSinex(res.sinexFile, sinexProduct(o, stations, stationCov, res, res.end));

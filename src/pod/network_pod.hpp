@@ -36,7 +36,8 @@ namespace michi::pod {
 
 struct PodOptions {
   PppOptions station;             // interval, mask, sigmas, troposphere, screening, systems
-  double arc_h = 24.0;            // arc length (24; 30 needs the neighbour days' RINEX)
+  double arc_h = 24.0;            // arc length: 24, or 30 = 3+24+3 h with the neighbour days'
+                                  // RINEX (pod/arc_inputs.hpp); products stay 24 h
   std::string srpGps = "ecom2", srpQzss = "ecom2";
   std::vector<std::string> parameterSigmas;  // "PATTERN=SIGMA" (pod/parameter_selection.hpp)
   std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
@@ -99,7 +100,8 @@ struct PodIteration {
 
 struct PodResult {
   std::string day;
-  time::Epoch start, end;
+  time::Epoch start, end;            // the arc's first and last epoch
+  double arc_h = 24.0;               // the arc the observation files covered (pod/arc_inputs.hpp)
   std::vector<PodStep> steps;
   std::vector<PodIteration> iterations;
   std::vector<PodStationResult> stations;
@@ -108,9 +110,11 @@ struct PodResult {
   std::size_t observations = 0, parameters = 0, epochParameters = 0;
   double sigma0 = 0.0;
   double phaseRms_m = 0.0, codeRms_m = 0.0;
-  io::Sp3Data orbits;                // the product, ITRF, 5 min
+  io::Sp3Data orbits;                // the product of the day (24 h), ITRF, 5 min
+  io::Sp3Data arcOrbits;             // the whole arc (= orbits for a 24 h arc), for overlaps
   io::RinexClockData clocks;         // satellites and stations
   std::filesystem::path sp3File, clockFile, sinexFile, jsonFile;
+  std::filesystem::path arcSp3File;  // products/arc/: the whole arc when longer than the day
   double peakRss_MB = 0.0;
 };
 

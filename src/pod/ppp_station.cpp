@@ -12,6 +12,7 @@
 #include "obs/gnss_signals.hpp"
 #include "obs/station_displacement.hpp"
 #include "obs/troposphere.hpp"
+#include "pod/arc_inputs.hpp"
 
 namespace michi::pod::detail {
 
@@ -311,11 +312,24 @@ PreparedStation readStation(const std::filesystem::path& observations, const Ppp
                             const time::TimeScales& scales, const SatelliteSource& source,
                             const StationTables& tables, const Reporter& rep,
                             const std::optional<Eigen::Vector3d>& aprioriOverride) {
+  return readStation(std::vector<std::filesystem::path>{observations}, opt, scales, source, tables,
+                     rep, aprioriOverride);
+}
+
+PreparedStation readStation(const std::vector<std::filesystem::path>& files, const PppOptions& opt,
+                            const time::TimeScales& scales, const SatelliteSource& source,
+                            const StationTables& tables, const Reporter& rep,
+                            const std::optional<Eigen::Vector3d>& aprioriOverride) {
   PppResult& res = rep.res;
-  rep.say("reading " + observations.filename().string());
+  const std::filesystem::path& observations = files.front();
   io::RinexObsOptions ro;
   for (char s : opt.systems) ro.systems.insert(s);
-  const io::RinexObsData data = io::readRinexObs(observations, scales, ro);
+  std::vector<io::RinexObsData> parts;
+  for (const auto& f : files) {
+    rep.say("reading " + f.filename().string());
+    parts.push_back(io::readRinexObs(f, scales, ro));
+  }
+  const io::RinexObsData data = mergeObservations(std::move(parts));
   PreparedStation st;
   res.station = data.header.markerName;
   // Corrupt records are skipped by the lenient reader: say how many, and where the first is.

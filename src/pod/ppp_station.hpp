@@ -90,6 +90,12 @@ PreparedStation readStation(const std::filesystem::path& observations, const Ppp
                             const time::TimeScales& scales, const SatelliteSource& source,
                             const StationTables& tables, const Reporter& rep,
                             const std::optional<Eigen::Vector3d>& aprioriOverride = std::nullopt);
+// The same for one station's consecutive files (a 30 h arc from three daily files), read as
+// one (pod/arc_inputs.hpp mergeObservations); messages name the first file.
+PreparedStation readStation(const std::vector<std::filesystem::path>& files, const PppOptions& opt,
+                            const time::TimeScales& scales, const SatelliteSource& source,
+                            const StationTables& tables, const Reporter& rep,
+                            const std::optional<Eigen::Vector3d>& aprioriOverride = std::nullopt);
 
 // Phase 2: the environment and displacements per epoch, ARP offset, ZHD, parameter bins and
 // the initial state.
