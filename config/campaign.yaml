@@ -39,6 +39,28 @@ threads: 1
 # The network POD will replace `fit` here with the same shape.
 day_command: "{michi} {michi_opts} fit {inputs} --day {day} --arc {arc} --sats {sats} --json {json} --sp3-out {sp3} --sp3-arc-out {arc_sp3}"
 
+# The daily job: "fit" (day_command: michi fit of the input products) or "pod" (the network POD:
+# michi pod of the day's RINEX with the keys pod_*; campaign/scripts/pod_day.py). With pod, `input`
+# and `day_command` are not used; the previous day's arc (when that day is in the campaign) is the
+# a priori, so the days run in order, and the overlaps use the 30 h arcs of michi pod.
+job: fit
+
+# pod: the RINEX observation folder of a day (placeholders as input); a day without it is
+# skipped. For 30 h arcs the folders of d-1 and d+1 are given too when they exist (one folder
+# for every day, e.g. files spanning many days, is given once).
+pod_obs: "{data}/obs/{year}_{doy}"
+
+# pod: the a priori of a day whose previous day is not in the campaign: SP3 or RINEX navigation
+# files (placeholders; several separated by blanks; absent ones are left out).
+pod_apriori: "{data}/nav/BRDC00IGS_R_{year}{doy}0000_01D_MN.rnx.gz"
+
+# pod: reference orbits of the day (placeholders; empty: none) for the figures of the summary
+# (michi pod --reference-sp3); without it the summary has the overlaps only.
+pod_reference: ""
+
+# pod: more michi pod arguments, e.g. "--stations FILE --systems G --interval 300".
+pod_args: ""
+
 # Overlaps of consecutive days (30 h arcs only): "compare" = michi compare of the two arc SP3
 # files; "python" = campaign/scripts/overlap.py; "auto" = compare if the binary has it.
 overlap: auto

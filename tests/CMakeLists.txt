@@ -58,6 +58,16 @@ else()
 endif()
 set_tests_properties(Campaign.ThreeDaysRestart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
                      ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+# The network POD as the campaign's daily job: 2 simulated days, 30 h arcs, a restart.
+if(SNAKEMAKE_EXECUTABLE)
+  add_test(NAME Campaign.PodTwoDays
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign_pod_test.sh" "$<TARGET_FILE:michi>")
+else()
+  add_test(NAME Campaign.PodTwoDays
+           COMMAND sh -c "echo 'Campaign.PodTwoDays: skipped: snakemake not found (scripts/setup.sh installs it)'; exit 77")
+endif()
+set_tests_properties(Campaign.PodTwoDays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
 
 # The same campaign through campaign/profiles/slurm on a real one-node Slurm (munge, slurmctld,
 # slurmd on localhost) that scripts/slurm-local.sh starts and stops; compared with the local run.
