@@ -118,6 +118,8 @@ ppp:
 pod:
   # Arc length in hours: 24 (the day) or 30 = 3 + 24 + 3 h (the neighbour days' RINEX; products stay 24 h).
   arc_h: 24
+  # Satellites whose phase observations (all stations) span fewer hours of the arc are left out.
+  min_satellite_hours: 6.0
   # Processing interval (s): the network epochs of the clocks and the products.
   interval_s: 300.0
   # Elevation mask (degrees).

@@ -276,6 +276,33 @@ std::vector<NetworkStation> prepareStations(const std::vector<std::vector<std::f
   return out;
 }
 
+// Satellites whose phase observations (all stations) span less than minHours of the arc are
+// left out: their initial state and force parameters are not separable by the data (a satellite
+// in the a priori that the stations saw for 3 h only, e.g. missing from the next day's truth).
+void leaveOutWeakSatellites(double minHours, NetworkOrbits& orbits,
+                            const std::vector<NetworkStation>& stations, PodResult& res, StepTimer& step) {
+  std::map<std::string, std::pair<time::Epoch, time::Epoch>> span;
+  for (const auto& ns : stations) {
+    const auto& p = *ns.prepared;
+    for (const auto& c : p.cand) {
+      const time::Epoch t = p.epochs[c.epoch].t;
+      auto [it, fresh] = span.try_emplace(p.sats[c.sat].prn, t, t);
+      if (!fresh) it->second = {std::min(it->second.first, t), std::max(it->second.second, t)};
+    }
+  }
+  int n = 0;
+  for (auto& [prn, s] : orbits.satellites()) {
+    if (!s.skip.empty()) continue;
+    const auto it = span.find(prn);
+    const double h = it == span.end() ? 0.0 : (it->second.second - it->second.first) / 3600.0;
+    if (h >= minHours) continue;
+    s.skip = fmt::format("observed over {:.1f} h of the arc only (pod.min_satellite_hours {})", h, minHours);
+    res.warnings.push_back(fmt::format("{}: left out: {}", prn, s.skip));
+    ++n;
+  }
+  step.count("satellites left out (short span)", n);
+}
+
 // The observation model of every station at the current orbits and clocks (2 threads).
 void modelStations(const PodOptions& opt, const NetworkOrbits& orbits,
                    const force::EnvironmentProvider& env, std::vector<NetworkStation>& stations) {
@@ -553,6 +580,7 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.looseSigma_m = p.getDouble("loose_sigma_m");
   o.convergence_m = p.getDouble("convergence_m");
   o.maxIterations = static_cast<int>(p.getInt("max_iterations"));
+  o.minSatelliteHours = p.getDouble("min_satellite_hours");
   o.threads = static_cast<int>(p.getInt("threads"));
   o.centre = p.getString("centre");
   o.project = p.getString("project");
@@ -613,6 +641,7 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
     StepTimer step(res, "preprocessing", progress);
     stations = prepareStations(files, o, tables, in, orbits, env, res, step);
     if (stations.empty()) throw Error("pod: no usable station");
+    leaveOutWeakSatellites(o.minSatelliteHours, orbits, stations, res, step);
   }
   Eigen::MatrixXd stationCov;
   {

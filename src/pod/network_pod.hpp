@@ -45,6 +45,7 @@ struct PodOptions {
   double looseSigma_m = 10.0;     // other coordinates
   double convergence_m = 0.002;   // largest orbit / station correction that ends the iterations
   int maxIterations = 6;
+  double minSatelliteHours = 6.0; // satellites observed over a shorter span are left out
   int threads = 2;
   std::string centre = "MIC";     // 3-character analysis centre of the IGS long names
   std::string project = "OPS";    // 3 characters: OPS, MGX, ...
