@@ -31,7 +31,8 @@ constexpr const char* kPrev = "sp3/esa_2016_043-044/esa18835.sp3";
 constexpr const char* kDay = "sp3/esa_2016_043-044/esa18836.sp3";
 constexpr const char* kSinex = "sinex/igs20P2131_wocov.snx";
 constexpr const char* kSp3 = "MIC0OPSFIN_20160440000_01D_10M_ORB.SP3";
-constexpr const char* kProducts[] = {kSp3, "MIC0OPSFIN_20160440000_01D_10M_CLK.CLK", "MIC0OPSFIN_20160440000_01D_01D_SOL.SNX"};
+constexpr const char* kProducts[] = {kSp3, "MIC0OPSFIN_20160440000_01D_10M_CLK.CLK", "MIC0OPSFIN_20160440000_01D_01D_SOL.SNX",
+                                     "MIC0OPSFIN_20160440000_01D_01D_ERP.ERP"};
 
 std::string data(const char* rel) { return michi::test::dataFile(rel).string(); }
 
@@ -138,10 +139,13 @@ TEST_F(PodRestart, KilledRunsLeaveNoPartialProduct) {
       ++present;
       EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
     }
-    EXPECT_EQ(present, 3u);  // the three products, each complete: they read back
-    const auto inspect = michi::test::runMichi("inspect " + (out / "products" / kProducts[0]).string() + " " +
-                                               (out / "products" / kProducts[1]).string() + " " +
-                                               (out / "products" / kProducts[2]).string());
+    EXPECT_EQ(present, 4u);  // the four products, each complete: they read back
+    std::string args = "inspect";
+    for (const char* p : kProducts) {
+      args += ' ';
+      args += (out / "products" / p).string();
+    }
+    const auto inspect = michi::test::runMichi(args);
     EXPECT_EQ(inspect.status, 0) << inspect.out;
     EXPECT_EQ(slurp(out / "products" / kSp3), sp3);  // the same inputs give the same orbits
     for (const auto& t : temporaries(out)) std::printf("left by the killed run: %s\n", t.c_str());
