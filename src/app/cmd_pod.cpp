@@ -105,6 +105,7 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["parameters"] = r.parameters;
   j["epoch_parameters"] = r.epochParameters;
   j["sigma0"] = r.sigma0;
+  j["arc_splits"] = r.arcSplits;
   j["phase_rms_m"] = r.phaseRms_m;
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;

@@ -387,7 +387,18 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
     PodIteration rec;
     rec.number = it;
     if (converged) {
-      for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
+      std::size_t splits = 0;
+      for (auto& s : stations) {
+        detail::PreparedStation& p = *s.prepared;
+        // A station with a split is screened after the next solution (its residuals still
+        // hold the step).
+        const std::size_t n = detail::splitArcsAtPhaseSteps(p.cand, p.state, &p.arcs);
+        splits += n;
+        if (n == 0) rec.rejected += detail::screenOnce(opt.station, p.cand);
+      }
+      if (splits) step.say(fmt::format("  {} arcs split at a phase step (undetected cycle slips)", splits));
+      res.arcSplits += splits;
+      rec.rejected += splits;
       if (rec.rejected == 0) {
         current = true;
         break;

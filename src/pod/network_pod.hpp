@@ -143,6 +143,7 @@ struct PodResult {
   std::vector<PodSatelliteResult> satellites;
   std::vector<std::string> warnings;
   std::size_t observations = 0, parameters = 0, epochParameters = 0;
+  std::size_t arcSplits = 0;         // arcs split at a phase step by the screening
   double sigma0 = 0.0;
   double phaseRms_m = 0.0, codeRms_m = 0.0;
   io::Sp3Data orbits;                // the product of the day (24 h), ITRF, 5 min

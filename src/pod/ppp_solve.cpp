@@ -287,4 +287,55 @@ std::size_t screenOnce(const PppOptions& opt, std::vector<Candidate>& cand) {
   return rejectedNow;
 }
 
+std::size_t splitArcsAtPhaseSteps(std::vector<Candidate>& cand, State& state,
+                                  std::map<int, obs::ArcSummary>* arcs, double minStep_m,
+                                  std::size_t minSide) {
+  std::map<int, std::vector<std::size_t>> byArc;
+  std::vector<double> absRes;
+  int maxArc = 0;
+  for (std::size_t i = 0; i < cand.size(); ++i) {
+    maxArc = std::max(maxArc, cand[i].arc);
+    if (!cand[i].modelled || !cand[i].phaseUsed) continue;
+    byArc[cand[i].arc].push_back(i);
+    absRes.push_back(std::abs(cand[i].lPhase));
+  }
+  if (absRes.empty()) return 0;
+  std::nth_element(absRes.begin(), absRes.begin() + static_cast<std::ptrdiff_t>(absRes.size() / 2), absRes.end());
+  const double sigma = 1.4826 * absRes[absRes.size() / 2];  // robust: the steps themselves are outliers
+  std::size_t splits = 0;
+  for (const auto& [arc, idx] : byArc) {
+    const std::size_t n = idx.size();
+    if (n < 2 * minSide) continue;
+    double total = 0.0;
+    for (std::size_t i : idx) total += cand[i].lPhase;
+    double before = 0.0, bestStep = 0.0, bestZ = 0.0;
+    std::size_t bestK = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      before += cand[idx[k - 1]].lPhase;
+      if (k < minSide || n - k < minSide) continue;
+      const double step = (total - before) / static_cast<double>(n - k) - before / static_cast<double>(k);
+      const double z = std::abs(step) / (sigma * std::sqrt(1.0 / static_cast<double>(k) + 1.0 / static_cast<double>(n - k)));
+      if (z > bestZ) { bestZ = z; bestStep = step; bestK = k; }
+    }
+    if (bestK == 0 || std::abs(bestStep) < minStep_m || bestZ < 10.0) continue;
+    // A step, not one outlier near an end of the arc: the medians of both sides differ too.
+    const auto sideMedian = [&](std::size_t from, std::size_t to) {
+      std::vector<double> v;
+      for (std::size_t k = from; k < to; ++k) v.push_back(cand[idx[k]].lPhase);
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    if (std::abs(sideMedian(bestK, n) - sideMedian(0, bestK)) < minStep_m) continue;
+    const int fresh = ++maxArc;
+    for (std::size_t k = bestK; k < n; ++k) cand[idx[k]].arc = fresh;
+    // Later candidates of the arc that are not used now (rejected, below the mask) follow too.
+    for (std::size_t i = idx[bestK] + 1; i < cand.size(); ++i)
+      if (cand[i].arc == arc && cand[i].sat == cand[idx[bestK]].sat) cand[i].arc = fresh;
+    state.ambiguity_m[fresh] = state.ambiguity_m[arc] + bestStep;
+    if (arcs) arcs->erase(arc);
+    ++splits;
+  }
+  return splits;
+}
+
 }  // namespace michi::pod::detail

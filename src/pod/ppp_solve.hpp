@@ -5,9 +5,11 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "obs/preprocessing.hpp"
 #include "pod/ppp.hpp"
 #include "pod/ppp_model.hpp"
 
@@ -44,5 +46,20 @@ AmbiguityCovariance ambiguityCovariance(const SolveContext& ctx, const std::vect
 // with r > outlierFactor * s (and |v| > 3 RMS of the kind) is rejected. Returns the number
 // rejected.
 std::size_t screenOnce(const PppOptions& opt, std::vector<Candidate>& cand);
+
+// A cycle slip the preprocessing missed (e.g. (9, 7) cycles: 2 wide-lane cycles under the
+// single-epoch MW threshold at low elevation, 3 mm geometry-free) leaves a step of the IF phase
+// residuals within an arc (1.7 m for (9, 7)), which screenOnce would remove epoch by epoch while
+// the rest pulls the solution. Finds, per arc, the split that maximises the difference of the
+// mean residuals before and after (at least minSide phase observations each side); where that
+// difference exceeds both minStep_m and 10 times its noise (robust sigma of the station's phase
+// residuals), and the medians of the two sides differ by minStep_m too (one outlier near an end
+// of the arc is no step: screenOnce rejects it), the arc is split there: the later observations get a new arc id, whose ambiguity
+// starts at the old one plus the step. Both parts leave `arcs` (their MW means mix the two
+// sides: they stay float in ambiguity resolution). One split per arc per call; returns the
+// number of splits.
+std::size_t splitArcsAtPhaseSteps(std::vector<Candidate>& cand, State& state,
+                                  std::map<int, obs::ArcSummary>* arcs, double minStep_m = 0.2,
+                                  std::size_t minSide = 3);
 
 }  // namespace michi::pod::detail
