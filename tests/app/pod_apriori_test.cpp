@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 
+#include "support/json_file.hpp"
 #include "support/run_michi.hpp"
 #include "support/test_data.hpp"
 
@@ -27,10 +28,7 @@ constexpr const char* kWum = "sp3/wum_2019_097-106/WUM0MGXFIN_2019{:03d}0000_01D
 // A global GPS network with the QZSS footprint (CCJ2 DAEJ GUUG KARR ALIC HOB2).
 constexpr const char* kSites = "ALIC,BRUX,CCJ2,CHPI,DAEJ,DGAR,GUUG,HOB2,HRAG,JPLM,KARR,KOKB";
 
-nlohmann::json readJson(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using michi::test::readJson;
 
 std::string data(const std::string& rel) { return michi::test::dataFile(rel).string(); }
 

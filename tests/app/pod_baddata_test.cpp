@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "support/json_file.hpp"
 #include "support/run_michi.hpp"
 #include "support/test_data.hpp"
 
@@ -33,10 +34,7 @@ constexpr const char* kSinex = "sinex/igs20P2131_wocov.snx";
 constexpr const char* kSites = "BADG,BSHM,CORD,HOB2,IRKM,LHAZ,SAVO,SUTH,TOW2,ZECK";
 constexpr const char* kNoSinex = "SAVO";
 
-nlohmann::json readJson(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using michi::test::readJson;
 
 std::string data(const char* rel) { return michi::test::dataFile(rel).string(); }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "support/json_file.hpp"
 #include "support/run_michi.hpp"
 #include "support/test_data.hpp"
 
@@ -26,10 +27,7 @@ constexpr const char* kPrev = "sp3/esa_2016_043-044/esa18835.sp3";
 constexpr const char* kDay = "sp3/esa_2016_043-044/esa18836.sp3";
 constexpr const char* kSinex = "sinex/igs20P2131_wocov.snx";
 
-nlohmann::json readJson(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using michi::test::readJson;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
