@@ -378,25 +378,31 @@ detail::NetworkSolveStats solveRecorded(detail::NetworkNormals& normals, bool wi
   return st;
 }
 
-// Ambiguity resolution on the converged float solution (its linearisation current), the fixed
-// integers as conditions in the same normal equations, then the fixed solution and its
-// screening rounds.
-// The fixed solution and its screening rounds, from the current linearisation.
-// screen: the screening rounds after the solution (the first ambiguity round's only: later rounds
-// add integers to a screened solution, and their screening rejected 2-8 of 766 656 observations
-// of the 133-station day, each costing a whole solution). Returns true where the model is
-// current (at the last solution: no screening rejection after it).
+// The screening of a fixed solution: none (later rounds add integers to a screened solution, and
+// their screening rejected 2-8 of 766 656 observations of the 133-station day, each costing a
+// whole solution), the rounds until nothing is rejected (the first ambiguity round when it is the
+// last), or one round whose rejections the next round's solution takes up (`deferred`: the first
+// round when another follows; that saves a whole solution, 20-60 s of the 133-station day).
+enum class FixedScreening { none, full, deferred };
+
+// The fixed solution and its screening, from the current linearisation. Returns true where the
+// model is current (at the last solution); *pending is set where a deferred screening rejected
+// observations that no solution has left out yet.
 bool solveFixed(const PodOptions& opt, NetworkOrbits& orbits, const force::EnvironmentProvider& env,
                 std::vector<NetworkStation>& stations, detail::NetworkNormals& normals, PodResult& res,
-                StepTimer& step, bool screen) {
-  double model_s = 0.0;
-  for (int round = 0; round <= (screen ? opt.station.maxScreeningRounds : 0); ++round) {
+                StepTimer& step, FixedScreening screen, bool* pending = nullptr) {
+  const int rounds = screen == FixedScreening::none ? 0 : opt.station.maxScreeningRounds;
+  for (int round = 0; round <= rounds; ++round) {
     PodIteration rec;
-    rec.model_s = model_s;
     if (round > 0) {
       rec.model_s = relinearise(opt, orbits, env, stations);
       for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
       if (rec.rejected == 0) return true;
+      if (screen == FixedScreening::deferred) {
+        step.say(fmt::format("  screening: {} rejected, left out from the next round's solution", rec.rejected));
+        if (pending) *pending = true;
+        return true;
+      }
     }
     solveRecorded(normals, true, rec, res, step);
   }
@@ -428,19 +434,26 @@ bool fixedIterations(const PodOptions& opt, NetworkOrbits& orbits, const force::
   for (int round = 1;; ++round) {
     res.ambiguity = fx.report;
     normals.setAmbiguityConstraints(fx.constraints, opt.ambiguity.constraintSigma_m);
-    current = solveFixed(opt, orbits, env, stations, normals, res, step, round == 1);
     // Later rounds build on this round's integers: only where the float solution was strong
     // enough (40 simulated stations at 10 min, scatter 0.155: wrong fixes 2 -> 24 -> 50 over
     // 4 rounds; 50 stations at 5 min, 0.106-0.12: none in 4 rounds).
-    if (round >= opt.ambiguity.rounds ||
-        (round == 1 && fx.report.narrowLaneScatter_cycles > opt.ambiguity.laterRoundsMaxScatter_cycles))
-      break;
+    const bool later = round < opt.ambiguity.rounds &&
+                       !(round == 1 && fx.report.narrowLaneScatter_cycles > opt.ambiguity.laterRoundsMaxScatter_cycles);
+    bool pending = false;
+    current = solveFixed(opt, orbits, env, stations, normals, res, step,
+                         round > 1 ? FixedScreening::none : later ? FixedScreening::deferred : FixedScreening::full,
+                         &pending);
+    if (!later) break;
     if (!current) relinearise(opt, orbits, env, stations);
     current = true;
     detail::AmbiguityFixing next = detail::resolveAmbiguities(opt, stations, env.timeScales(), &fx);
     sayFixing(opt, round + 1, next.report, step);
     seconds += next.report.seconds;
-    if (next.report.narrowLaneFixed <= fx.report.narrowLaneFixed) break;  // the solution stands
+    if (next.report.narrowLaneFixed <= fx.report.narrowLaneFixed) {  // the solution stands,
+      if (pending)  // solved again without the observations its screening rejected
+        current = solveFixed(opt, orbits, env, stations, normals, res, step, FixedScreening::full);
+      break;
+    }
     // A round that adds fewer than 2 % of the arcs is solved, and is the last.
     const bool last = next.report.narrowLaneFixed - fx.report.narrowLaneFixed < next.report.arcs / 50;
     fx = std::move(next);
@@ -448,7 +461,7 @@ bool fixedIterations(const PodOptions& opt, NetworkOrbits& orbits, const force::
     if (last) {
       res.ambiguity = fx.report;
       normals.setAmbiguityConstraints(fx.constraints, opt.ambiguity.constraintSigma_m);
-      current = solveFixed(opt, orbits, env, stations, normals, res, step, false);
+      current = solveFixed(opt, orbits, env, stations, normals, res, step, FixedScreening::none);
       break;
     }
   }

@@ -84,6 +84,27 @@ assert p["status"] == "done" and p["gps_overlaps"] >= 25, p
 assert 1e-3 < p["gps_median_rms_3d_m"] < 2.0, "overlap %s" % p
 print("overlap 098/099: GPS median 3D %.3f m over %d satellites" % (p["gps_median_rms_3d_m"], p["gps_overlaps"]))
 PY
+# scripts/overlap-report.py (Fig. 14 side by side): with one pair, each satellite's pooled RMS
+# is that pair's RMS of the overlap file, and the GPS median the median of those.
+/usr/bin/env python3 "$repo/scripts/overlap-report.py" --json "$tmp/overlap-report.json" A="$out" B="$out" \
+  > "$tmp/overlap-report.md" || fail "overlap-report.py"
+/usr/bin/env python3 - "$out" "$tmp/overlap-report.json" <<'PY' || fail "overlap-report figures"
+import glob, json, math, os, statistics, sys
+pair = json.load(open(glob.glob(os.path.join(sys.argv[1], "overlaps", "*.json"))[0]))
+rep = json.load(open(sys.argv[2]))
+assert list(rep) == ["A", "B"] and rep["A"]["pairs"] == 1, list(rep)
+r3 = []
+for s in pair["satellites"]:
+    got = rep["A"]["satellites"][s["sat"]]
+    for key, comp in (("rms_radial_m", "R"), ("rms_along_m", "A"), ("rms_cross_m", "C")):
+        assert abs(got[comp] - 100 * s[key]) < 1e-9, (s["sat"], comp, got[comp], s[key])
+    assert abs(got["median_pair_3d"] - 100 * s["rms_3d_m"]) < 1e-9, s
+    if s["sat"].startswith("G"):
+        r3.append(math.sqrt(s["rms_radial_m"] ** 2 + s["rms_along_m"] ** 2 + s["rms_cross_m"] ** 2))
+assert abs(rep["A"]["gps_median"]["3D"] - 100 * statistics.median(r3)) < 1e-9
+print("overlap-report: %d satellites as in the overlap file, GPS median 3D %.2f cm" % (len(pair["satellites"]), rep["A"]["gps_median"]["3D"]))
+PY
+grep -q "| GPS median |" "$tmp/overlap-report.md" || fail "overlap-report table: no GPS row"
 before="$(stat -c '%n %Y' "$out"/2019/098/*.json "$out"/2019/098/*.sp3)"
 rm -rf "$out/2019/099"
 sleep 1
