@@ -221,6 +221,9 @@ pod:
   max_iterations: 6
   # Screening rounds after convergence (PPP's per-epoch rule per station).
   max_screening_rounds: 4
+  # A screening round that rejects at most this fraction of the observations (and splits no arc)
+  # is the last: solved once more without them, then no further round. 0: until none is rejected.
+  screening_last_fraction: 1.0e-4
   # Worker threads (stations, satellites).
   threads: 2
   # Phase ambiguities: float, or fixed (integer ambiguity resolution after the float solution:

@@ -3,7 +3,7 @@
 Fig. 14: radial / along-track / cross-track RMS of the 6 h overlaps for each QZSS satellite and
 force model, with the paper's values for its a priori model).
 
-    /usr/bin/python3 scripts/overlap-report.py [--png OUT.png] [--json OUT.json] LABEL=CAMPAIGN_OUT [...]
+    /usr/bin/python3 scripts/overlap-report.py [--png OUT.png [--plot-sats J01,J02,J03]] [--json OUT.json] LABEL=CAMPAIGN_OUT [...]
 
 CAMPAIGN_OUT is the `out` folder of a campaign with 30 h arcs (scripts/campaign.sh; its
 `overlaps/*.json` are read). Per satellite and component the RMS is pooled over every overlap
@@ -96,7 +96,7 @@ def markdown(summary):
     return "\n".join(lines)
 
 
-def plot(summary, path):
+def plot(summary, path, sats):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -105,7 +105,10 @@ def plot(summary, path):
         print("overlap-report: no matplotlib (run with /usr/bin/python3): plot skipped", file=sys.stderr)
         return
     labels = list(summary)
-    qzss = sorted({s for v in summary.values() for s in v["satellites"] if s.startswith("J")})
+    qzss = [s for s in sats if any(s in v["satellites"] for v in summary.values())]
+    if not qzss:
+        print("overlap-report: none of " + ",".join(sats) + " in the overlaps: plot skipped", file=sys.stderr)
+        return
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), sharey=True)
     width = 0.8 / (len(labels) + 1)
     for ax, (_, comp) in zip(axes, COMPONENTS):
@@ -143,6 +146,8 @@ def main():
     p.add_argument("campaigns", nargs="+", metavar="LABEL=CAMPAIGN_OUT")
     p.add_argument("--png", default="")
     p.add_argument("--json", default="")
+    p.add_argument("--plot-sats", default="J01,J02,J03",
+                   help="satellites of the plot (default the IGSO ones of Fig. 14; the GEO J07's metres would hide them)")
     a = p.parse_args()
     campaigns = []
     for c in a.campaigns:
@@ -155,7 +160,7 @@ def main():
     if a.json:
         write_json(summary, a.json)
     if a.png:
-        plot(summary, a.png)
+        plot(summary, a.png, [x for x in a.plot_sats.split(",") if x])
 
 
 if __name__ == "__main__":

@@ -392,19 +392,23 @@ bool solveFixed(const PodOptions& opt, NetworkOrbits& orbits, const force::Envir
                 std::vector<NetworkStation>& stations, detail::NetworkNormals& normals, PodResult& res,
                 StepTimer& step, FixedScreening screen, bool* pending = nullptr) {
   const int rounds = screen == FixedScreening::none ? 0 : opt.station.maxScreeningRounds;
+  std::size_t observations = 0;  // of the last solution
+  bool last = false;
   for (int round = 0; round <= rounds; ++round) {
     PodIteration rec;
     if (round > 0) {
       rec.model_s = relinearise(opt, orbits, env, stations);
       for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
       if (rec.rejected == 0) return true;
+      last = static_cast<double>(rec.rejected) <= opt.screeningLastFraction * static_cast<double>(observations);
       if (screen == FixedScreening::deferred) {
         step.say(fmt::format("  screening: {} rejected, left out from the next round's solution", rec.rejected));
         if (pending) *pending = true;
         return true;
       }
     }
-    solveRecorded(normals, true, rec, res, step);
+    observations = solveRecorded(normals, true, rec, res, step).observations;
+    if (last) break;  // a negligible tail solved: the last round (as in iterate)
   }
   return false;
 }
@@ -480,12 +484,13 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
   detail::NetworkNormals normals(opt, stations, orbits);
   bool converged = false, current = false;  // current: the model at the last solution
   int rounds = 0;
+  std::size_t observations = 0;  // of the last solution
   for (int it = 1; it <= opt.maxIterations + opt.station.maxScreeningRounds; ++it) {
     PodIteration rec;
     rec.model_s = relinearise(opt, orbits, env, stations);
     rec.number = it;
+    std::size_t splits = 0;
     if (converged) {
-      std::size_t splits = 0;
       for (auto& s : stations) {
         detail::PreparedStation& p = *s.prepared;
         // A station with a split is screened after the next solution (its residuals still
@@ -503,7 +508,13 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
       }
       ++rounds;
     }
+    // A round that rejects a negligible tail is solved and is the last (the WUM campaign's 30 h
+    // arcs of 67 stations rejected 121, 22, 6, 3, 2, 2 of 535 000: a whole solution each).
+    const bool last = converged && splits == 0 &&
+                      static_cast<double>(rec.rejected) <= opt.screeningLastFraction * static_cast<double>(observations);
     const detail::NetworkSolveStats st = solveRecorded(normals, converged, rec, res, step);
+    observations = st.observations;
+    if (last) break;
     if (!converged && (std::max(st.maxOrbit_m, st.maxStation_m) < opt.convergence_m ||
                        it >= opt.maxIterations))
       converged = true;
@@ -598,6 +609,9 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.station.phaseSigma_m = p.getDouble("phase_sigma_m");
   o.station.systems = p.getString("systems");
   o.station.maxScreeningRounds = static_cast<int>(p.getInt("max_screening_rounds"));
+  o.screeningLastFraction = p.getDouble("screening_last_fraction");
+  if (o.screeningLastFraction < 0 || o.screeningLastFraction >= 1)
+    throw Error(fmt::format("pod.screening_last_fraction {}: expected 0 <= f < 1", o.screeningLastFraction));
   o.arc_h = p.getDouble("arc_h");
   o.srpGps = p.getString("srp_gps");
   o.srpQzss = p.getString("srp_qzss");

@@ -63,6 +63,9 @@ struct PodOptions {
   double looseSigma_m = 10.0;     // other coordinates
   double convergence_m = 0.002;   // largest orbit / station correction that ends the iterations
   int maxIterations = 6;
+  // A screening round that rejects at most this fraction of the observations (and splits no
+  // arc) is the last: one more solution without them, no further round (pod.screening_last_fraction).
+  double screeningLastFraction = 1e-4;
   double minSatelliteHours = 6.0; // satellites observed over a shorter span are left out
   int threads = 2;
   std::string centre = "MIC";     // 3-character analysis centre of the IGS long names

@@ -192,6 +192,12 @@ TEST(CliPod, HelpAndBadInput) {
   EXPECT_NE(bad.out.find("/nonexistent/folder"), std::string::npos) << bad.out;
   const auto day = michi::test::runMichi("pod --day 2016-44x --obs /tmp --apriori x.sp3");
   EXPECT_NE(day.status, 0) << day.out;
+  const auto cfg = std::filesystem::temp_directory_path() / "michi-pod-bad-screening.yaml";
+  std::ofstream(cfg) << "pod:\n  screening_last_fraction: 2\n";
+  const auto frac = michi::test::runMichi("pod --day 2016-044 --obs /tmp --apriori x.sp3 --config " + cfg.string());
+  std::filesystem::remove(cfg);
+  EXPECT_EQ(frac.status, 1) << frac.out;
+  EXPECT_NE(frac.out.find("pod.screening_last_fraction 2"), std::string::npos) << frac.out;
 }
 
 // The real 2016-02-13 network: 11 full-day stations + 9 of the 5 h windows (the 6 windows of
