@@ -328,9 +328,12 @@ orbit_comparison:
   # Lagrange polynomial order of the interpolation (points = order + 1), also for the velocity
   # of A that defines the RAC frame.
   interpolation_order: 10
-  # Estimate a 7-parameter Helmert transformation (T, R, D) from all satellites kept and remove
+  # Estimate a 7-parameter Helmert transformation (T, R, D) from the satellites kept and remove
   # it before the statistics (the IGS practice for comparing centres) (--helmert).
   helmert: false
+  # Systems whose satellites the Helmert is estimated from; it is applied to every satellite.
+  # Empty or none of them compared: all satellites kept.
+  helmert_systems: G
   # A satellite whose 3D RMS exceeds outlier_factor times the median of its system is reported
   # but flagged and left out of the summaries and the Helmert estimate (0: no such rule).
   outlier_factor: 5.0

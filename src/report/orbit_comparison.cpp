@@ -176,6 +176,16 @@ Eigen::Vector3d helmertModel(const HelmertTransformation& h, const Eigen::Vector
   return h.translation_m + h.scale * r + h.rotation_rad.cross(r);
 }
 
+// The satellites left out of the Helmert estimate for their system: those outside `systems`,
+// unless no satellite compared is inside (then none).
+std::set<std::string> outsideHelmertSystems(const Points& points, const std::string& systems) {
+  std::set<std::string> out;
+  for (const auto& kv : points)
+    if (systems.find(kv.first.at(0)) == std::string::npos) out.insert(kv.first);
+  if (out.size() == points.size()) out.clear();
+  return out;
+}
+
 // Least squares over the points of the satellites kept, equal weights.
 HelmertTransformation estimateHelmert(const Points& points, const std::set<std::string>& excluded) {
   Eigen::Matrix<double, 7, 7> n = Eigen::Matrix<double, 7, 7>::Zero();
@@ -318,6 +328,7 @@ OrbitComparisonOptions OrbitComparisonOptions::fromConfig(const Config& root) {
   if (o.interpolationOrder < 2 || o.interpolationOrder > 16)
     throw Error(c.origin("interpolation_order") + ": interpolation_order must be 2..16");
   o.helmert = c.getBool("helmert");
+  o.helmertSystems = c.getString("helmert_systems");
   o.outlierFactor = c.getDouble("outlier_factor");
   const long minEpochs = c.getInt("min_epochs");
   if (minEpochs < 1) throw Error(c.origin("min_epochs") + ": min_epochs must be >= 1");
@@ -384,7 +395,7 @@ OrbitComparison compareOrbits(const std::vector<io::Sp3Data>& a, const std::vect
   std::map<std::string, std::string> flagged;
   std::map<std::string, RacSums> sums;
   for (int it = 0; it < kMaxFlagIterations; ++it) {
-    std::set<std::string> excluded;
+    std::set<std::string> excluded = outsideHelmertSystems(g.points, opt.helmertSystems);
     for (const auto& kv : flagged) excluded.insert(kv.first);
     c.helmert = opt.helmert ? estimateHelmert(g.points, excluded) : HelmertTransformation{};
     sums = racSums(g.points, c.helmert);

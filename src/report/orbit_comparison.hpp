@@ -45,6 +45,10 @@ struct OrbitComparisonOptions {
   double step_s = 0.0;          // 0: the epochs common to both products; > 0: interpolated
   int interpolationOrder = 10;  // Lagrange order (positions in step mode, velocities always)
   bool helmert = false;         // estimate and remove a 7-parameter Helmert transformation
+  // Systems whose satellites the Helmert is estimated from (applied to all); none of them
+  // compared: from every satellite kept. "G": the frame from GPS alone, the QZSS orbits (the
+  // IGSO/GEO ones 10-80 cm off in a weak network) would carry their errors into every satellite.
+  std::string helmertSystems = "G";
   double outlierFactor = 5.0;   // 3D RMS > factor x median of the system: flagged (0: off)
   std::size_t minEpochs = 10;   // satellites with fewer common epochs: flagged
   std::string systems = "GJ";   // SP3 system letters compared

@@ -168,6 +168,7 @@ TEST(OrbitComparison, CodVsGfzQzssMatchesNumpyReference) {
   }
   OrbitComparisonOptions opt = noOutlierRule();
   opt.helmert = true;
+  opt.helmertSystems = "GJ";  // the reference's Helmert is over every satellite
   const OrbitComparison h = compareOrbits(cod, gfz, catalogue(), opt);
   // Reference: T mm 1.3323 0.8113 -12.0125, R mas 0.11251 -0.13180 -0.04623, D ppb -0.09448.
   EXPECT_NEAR(h.helmert.translation_m(2), -12.0125e-3, 1e-7);
@@ -230,6 +231,37 @@ TEST(OrbitComparison, HelmertRecoversAKnownTransformation) {
   EXPECT_GT(h.rmsBefore_m, 1.0);
   EXPECT_LT(h.rmsAfter_m, 1e-7);
   EXPECT_LT(c.overall.pooled.rms3d_m, 1e-7);
+}
+
+// The Helmert from GPS alone (orbit_comparison.helmert_systems "G", the default) is not pulled
+// by QZSS orbits that are off: B is A transformed, plus 0.5 m in x on every QZSS satellite
+// (equal for the three, so that no outlier rule flags them).
+TEST(OrbitComparison, HelmertFromGpsAloneIsNotPulledByQzss) {
+  MICHI_REQUIRE_SP3(kCod);
+  const auto cod = product(kCod);
+  const double mas = std::numbers::pi / 180.0 / 3600.0e3;
+  const Eigen::Vector3d t(0.05, -0.03, 0.02);
+  const Eigen::Vector3d rot(0.2 * mas, -0.1 * mas, 0.3 * mas);
+  auto b = transformed(cod, t, rot, 0.0);
+  std::size_t shifted = 0;
+  for (auto& e : b.front().epochs)
+    for (auto& rec : e.records)
+      if (rec.sat[0] == 'J' && rec.position_m) (*rec.position_m)[0] += 0.5, ++shifted;
+  ASSERT_GT(shifted, 200u);
+  OrbitComparisonOptions opt;
+  opt.helmert = true;
+  const OrbitComparison g = compareOrbits(cod, b, catalogue(), opt);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(g.helmert.translation_m(i), t(i), 1e-9) << i;
+    EXPECT_NEAR(g.helmert.rotation_rad(i), rot(i), 1e-6 * mas) << i;
+  }
+  EXPECT_LT(g.perSystem.at("GPS").medianRms3d_m, 1e-7);
+  EXPECT_NEAR(sat(g, "J01").stats.rms3d_m, 0.5, 1e-6);  // the QZSS error stays whole
+  opt.helmertSystems = "GJ";
+  const OrbitComparison all = compareOrbits(cod, b, catalogue(), opt);
+  // 3 of 34 satellites 0.5 m off in x: the translation moves by ~0.5 x 3/34 = 4.4 cm.
+  EXPECT_GT(std::abs(all.helmert.translation_m(0) - t(0)), 0.02);
+  EXPECT_GT(all.perSystem.at("GPS").medianRms3d_m, 0.01);
 }
 
 TEST(OrbitComparison, OutlierIsFlaggedAndLeftOutOfSummaryAndHelmert) {
