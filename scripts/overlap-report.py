@@ -71,6 +71,12 @@ def summarize(campaigns):
     return out
 
 
+def gps_cell(g):
+    if not g:
+        return ""
+    return f"{g['R']:.1f} / {g['A']:.1f} / {g['C']:.1f} (3D {g['3D']:.1f}; median pair 3D {g['median_pair_3d']:.1f})"
+
+
 def markdown(summary):
     labels = list(summary)
     qzss = sorted({s for v in summary.values() for s in v["satellites"] if s.startswith("J")})
@@ -88,9 +94,7 @@ def markdown(summary):
             a = PAPER_RADIAL_APRIORI_CM[s]
             paper = f"{a:.1f} / {a / (1 - PAPER_GAIN[s]):.1f}"
         lines.append(f"| {s} | " + " | ".join(cells) + f" | {paper} |")
-    lines.append("| GPS median | " + " | ".join(
-        (lambda g: f"{g['R']:.1f} / {g['A']:.1f} / {g['C']:.1f} (3D {g['3D']:.1f}; median pair 3D "
-                   f"{g['median_pair_3d']:.1f})" if g else "")(summary[l]["gps_median"]) for l in labels) + " | |")
+    lines.append("| GPS median | " + " | ".join(gps_cell(summary[l]["gps_median"]) for l in labels) + " | |")
     lines.append("")
     lines.append("pairs: " + ", ".join(f"{l} {summary[l]['pairs']}" for l in labels))
     return "\n".join(lines)

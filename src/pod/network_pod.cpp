@@ -385,6 +385,12 @@ detail::NetworkSolveStats solveRecorded(detail::NetworkNormals& normals, bool wi
 // round when another follows; that saves a whole solution, 20-60 s of the 133-station day).
 enum class FixedScreening { none, full, deferred };
 
+// pod.screening_last_fraction: a screening round whose rejections are a negligible tail of the
+// last solution's observations is solved once more and is the last.
+bool negligibleTail(const PodOptions& opt, std::size_t rejected, std::size_t observations) {
+  return static_cast<double>(rejected) <= opt.screeningLastFraction * static_cast<double>(observations);
+}
+
 // The fixed solution and its screening, from the current linearisation. Returns true where the
 // model is current (at the last solution); *pending is set where a deferred screening rejected
 // observations that no solution has left out yet.
@@ -400,12 +406,12 @@ bool solveFixed(const PodOptions& opt, NetworkOrbits& orbits, const force::Envir
       rec.model_s = relinearise(opt, orbits, env, stations);
       for (auto& s : stations) rec.rejected += detail::screenOnce(opt.station, s.prepared->cand);
       if (rec.rejected == 0) return true;
-      last = static_cast<double>(rec.rejected) <= opt.screeningLastFraction * static_cast<double>(observations);
       if (screen == FixedScreening::deferred) {
         step.say(fmt::format("  screening: {} rejected, left out from the next round's solution", rec.rejected));
         if (pending) *pending = true;
         return true;
       }
+      last = negligibleTail(opt, rec.rejected, observations);
     }
     observations = solveRecorded(normals, true, rec, res, step).observations;
     if (last) break;  // a negligible tail solved: the last round (as in iterate)
@@ -510,8 +516,7 @@ Eigen::MatrixXd iterate(const PodOptions& opt, NetworkOrbits& orbits, const forc
     }
     // A round that rejects a negligible tail is solved and is the last (the WUM campaign's 30 h
     // arcs of 67 stations rejected 121, 22, 6, 3, 2, 2 of 535 000: a whole solution each).
-    const bool last = converged && splits == 0 &&
-                      static_cast<double>(rec.rejected) <= opt.screeningLastFraction * static_cast<double>(observations);
+    const bool last = converged && splits == 0 && negligibleTail(opt, rec.rejected, observations);
     const detail::NetworkSolveStats st = solveRecorded(normals, converged, rec, res, step);
     observations = st.observations;
     if (last) break;

@@ -89,6 +89,9 @@ std::vector<io::Sp3Data> transformed(std::vector<io::Sp3Data> d, const Eigen::Ve
 
 }  // namespace
 
+// One milliarcsecond in radians.
+constexpr double mas = std::numbers::pi / 180.0 / 3600.0e3;
+
 TEST(OrbitComparison, FileAgainstItselfIsZero) {
   MICHI_REQUIRE_SP3(kCod);
   const auto cod = product(kCod);
@@ -133,7 +136,6 @@ TEST(OrbitComparison, GrgVsCodHelmertMatchesNumpyReference) {
   opt.helmert = true;
   const OrbitComparison c = compareOrbits(product(kGrg), product(kCod), catalogue(), opt);
   // Reference: T mm -5.2605 0.9316 -8.4577, R mas -0.01950 0.03559 0.00264, D ppb 0.05533.
-  const double mas = std::numbers::pi / 180.0 / 3600.0e3;
   const auto& h = c.helmert;
   ASSERT_TRUE(h.estimated);
   EXPECT_EQ(h.points, 30u * 96u);
@@ -215,7 +217,6 @@ TEST(OrbitComparison, SwappingProductsKeepsRms) {
 TEST(OrbitComparison, HelmertRecoversAKnownTransformation) {
   MICHI_REQUIRE_SP3(kCod);
   const auto cod = product(kCod);
-  const double mas = std::numbers::pi / 180.0 / 3600.0e3;
   const Eigen::Vector3d t(0.5, -0.3, 0.8);
   const Eigen::Vector3d rot(20 * mas, -15 * mas, 30 * mas);
   const double scale = 30e-9;
@@ -239,7 +240,6 @@ TEST(OrbitComparison, HelmertRecoversAKnownTransformation) {
 TEST(OrbitComparison, HelmertFromGpsAloneIsNotPulledByQzss) {
   MICHI_REQUIRE_SP3(kCod);
   const auto cod = product(kCod);
-  const double mas = std::numbers::pi / 180.0 / 3600.0e3;
   const Eigen::Vector3d t(0.05, -0.03, 0.02);
   const Eigen::Vector3d rot(0.2 * mas, -0.1 * mas, 0.3 * mas);
   auto b = transformed(cod, t, rot, 0.0);
