@@ -161,8 +161,9 @@ ppp:
   # (partial fixing drops the least precise until both pass).
   ar_ratio: 3.0
   ar_success_rate: 0.999
-  # No narrow-lane of a system is fixed where the scatter of its float between-satellite
-  # fractions exceeds this (cycles): the float solution cannot tell the integers apart.
+  # No narrow-lane of a system is fixed where the robust scatter of its float between-satellite
+  # fractions exceeds this (cycles): the products' satellite model or clocks differ from
+  # michi's. Only floats of sigma <= half this value count (at least 3, else no guard).
   ar_nl_max_scatter_cycles: 0.2
   # Sigma (m) of the fixed integers as conditions in the normal equations.
   ar_constraint_sigma_m: 0.0001

@@ -175,6 +175,8 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
                                       {"phase_rms_m", b.stats.phaseRms_m}, {"code_rms_m", b.stats.codeRms_m},
                                       {"phase_observations", b.stats.phaseObservations}});
     e["preprocessing"] = p.preprocessing;  // slips (new arcs), outliers, clock jumps found
+    for (const auto& [sys, v] : p.noiseGfZenith_m) e["preprocessing_noise"][sys]["gf_residual_zenith_m"] = v;
+    for (const auto& [sys, v] : p.noiseMwZenith_cycles) e["preprocessing_noise"][sys]["mw_zenith_cycles"] = v;
     e["warnings"] = p.warnings;
     j["stations"].push_back(e);
   }

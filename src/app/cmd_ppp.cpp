@@ -117,6 +117,8 @@ nlohmann::json resultJson(const pod::PppResult& r, const time::TimeScales& scale
                           {"sigma", z.sigma_m}});
   j["rejected"] = r.rejected;
   j["preprocessing"] = r.preprocessing;
+  for (const auto& [sys, v] : r.noiseGfZenith_m) j["preprocessing_noise"][sys]["gf_residual_zenith_m"] = v;
+  for (const auto& [sys, v] : r.noiseMwZenith_cycles) j["preprocessing_noise"][sys]["mw_zenith_cycles"] = v;
   j["warnings"] = r.warnings;
   j["skipped_satellites"] = r.skippedSatellites;
   j["antenna_fallbacks"] = r.antennaFallbacks;

@@ -108,6 +108,14 @@ void PreciseEphemeris::build(std::vector<io::Sp3Data> sp3, std::vector<io::Rinex
   listed_.assign(listed.begin(), listed.end());
 }
 
+void PreciseEphemeris::positions(const time::Epoch& t, const std::vector<std::string>& sats,
+                                 std::vector<std::optional<Eigen::Vector3d>>& r) const {
+  r.assign(sats.size(), std::nullopt);
+  Eigen::Vector3d x;
+  for (std::size_t i = 0; i < sats.size(); ++i)
+    if (position(sats[i], t, x)) r[i] = x;
+}
+
 bool PreciseEphemeris::position(const std::string& sat, const time::Epoch& t,
                                 Eigen::Vector3d& itrs_m, Eigen::Vector3d* velocity) const {
   const auto it = orbits_.find(sat);

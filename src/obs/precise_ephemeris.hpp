@@ -56,6 +56,9 @@ class PreciseEphemeris {
   // polynomial, in the rotating frame) when asked; false when refused (see above).
   bool position(const std::string& sat, const time::Epoch& t, Eigen::Vector3d& itrs_m,
                 Eigen::Vector3d* velocity = nullptr) const;
+  // position() of several satellites at t, written to r (resized; nullopt where refused).
+  void positions(const time::Epoch& t, const std::vector<std::string>& sats,
+                 std::vector<std::optional<Eigen::Vector3d>>& r) const;
   // Satellite clock offset (s) at t; nullopt when refused or unknown.
   std::optional<double> clock(const std::string& sat, const time::Epoch& t) const;
 

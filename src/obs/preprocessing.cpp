@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
+#include "frames/geodetic.hpp"
 #include "obs/gnss_signals.hpp"
 
 namespace michi::obs {
@@ -36,39 +38,126 @@ struct Item {
   const SelectedObs* obs = nullptr;
   double l1m = 0, l2m = 0;   // phases in metres, clock-jump repaired
   double mw = 0, gf = 0;
+  double sinEl = std::numeric_limits<double>::quiet_NaN();  // sin(elevation), floored; NaN: unknown
   int arc = -1;
   bool rejected = false;
 };
 
+// The station's noise at zenith per system (PreprocessingOptions, elevation-dependent noise).
+struct NoiseModel {
+  std::map<char, double> gf_m, mw_cycles;
+  static double of(const std::map<char, double>& m, const Item& it) {
+    const auto p = m.find(it.obs->sat.front());
+    return p == m.end() || !(it.sinEl > 0) ? 0.0 : p->second / it.sinEl;
+  }
+  double gf(const Item& it) const { return of(gf_m, it); }        // sigma at its elevation, 0: none
+  double mw(const Item& it) const { return of(mw_cycles, it); }
+};
+
+// b continues a (the same arc unless a slip): close in time, no LLI, the same codes, both with
+// an elevation.
+bool continues(const Item& a, const Item& b, const std::vector<SelectedEpoch>& epochs,
+               const PreprocessingOptions& opt) {
+  return epochs[b.epochPos].epoch - epochs[a.epochPos].epoch <= opt.maxGap_s &&
+         epochs[b.epochPos].flag == 0 && !((b.obs->lli1 | b.obs->lli2) & 1) &&
+         a.obs->codeL1 == b.obs->codeL1 && a.obs->codeL2 == b.obs->codeL2 && a.sinEl > 0 && b.sinEl > 0;
+}
+
+// 1.4826 x the median of |x| per system: the standard deviation of Gaussian noise, unmoved by
+// the few slips among the samples.
+std::map<char, double> robustSigma(const std::map<char, std::vector<double>>& samples, std::size_t minSamples) {
+  std::map<char, double> out;
+  for (const auto& [sys, v] : samples) {
+    if (v.size() < minSamples) continue;
+    std::vector<double> a(v.size());
+    std::transform(v.begin(), v.end(), a.begin(), [](double x) { return std::fabs(x); });
+    out[sys] = 1.4826 * median(std::move(a));
+  }
+  return out;
+}
+
+// The noise model from every satellite's consecutive epochs, normalised to zenith: the GF
+// residual of the linear prediction from the two previous epochs and the MW epoch difference
+// (over sqrt 2: one epoch's noise).
+NoiseModel estimateNoise(const std::vector<Item>& items,
+                         const std::map<std::string, std::vector<std::size_t>>& bySat,
+                         const std::vector<SelectedEpoch>& epochs, const PreprocessingOptions& opt) {
+  std::map<char, std::vector<double>> gf, mw;
+  for (const auto& [sat, list] : bySat)
+    for (std::size_t n = 1; n < list.size(); ++n) {
+      const Item& a = items[list[n - 1]];
+      const Item& b = items[list[n]];
+      if (!continues(a, b, epochs, opt)) continue;
+      mw[sat.front()].push_back((b.mw - a.mw) * b.sinEl / std::sqrt(2.0));
+      if (n < 2 || !continues(items[list[n - 2]], a, epochs, opt)) continue;
+      const Item& c = items[list[n - 2]];
+      const double ta = epochs[a.epochPos].epoch - epochs[c.epochPos].epoch;
+      const double tb = epochs[b.epochPos].epoch - epochs[a.epochPos].epoch;
+      gf[sat.front()].push_back((b.gf - (a.gf + (a.gf - c.gf) * (tb / ta))) * b.sinEl);
+    }
+  return {robustSigma(gf, opt.noiseMinSamples), robustSigma(mw, opt.noiseMinSamples)};
+}
+
+// The MW statistics of an arc: Welford's running mean and sum of squares, unweighted (the
+// scatter) and weighted (West 1979) with w = sin^2(e), the inverse variance of the noise model
+// (w = 1 without elevations: then both are the same).
 struct ArcStats {
   ArcSummary summary;
-  double mean = 0, m2 = 0;  // Welford running mean and sum of squares of MW
+  double mean = 0, m2 = 0;     // unweighted
+  double wmean = 0, wm2 = 0, wsum = 0;  // weighted
   std::size_t n = 0;
   std::size_t output = 0;
-  void add(double x) {
+  void add(double x, double w) {
     ++n;
     const double d = x - mean;
     mean += d / static_cast<double>(n);
     m2 += d * (x - mean);
+    wsum += w;
+    const double dw = x - wmean;
+    wmean += dw * (w / wsum);
+    wm2 += w * dw * (x - wmean);
   }
   double sigma() const { return n > 1 ? std::sqrt(m2 / static_cast<double>(n - 1)) : 0.0; }
+  // The standard deviation of the weighted mean: the unit-weight scatter over sqrt(sum w).
+  double sigmaOfMean() const { return n > 1 ? std::sqrt(wm2 / static_cast<double>(n - 1) / wsum) : 0.0; }
 };
 
 }  // namespace
 
+ElevationFunction elevationsFrom(ItrsPositions positions, const Eigen::Vector3d& station) {
+  const frames::Geodetic g = frames::ecefToGeodetic(station);
+  return [positions = std::move(positions), station, g](const time::Epoch& t, const std::vector<std::string>& sats,
+                                                        std::vector<double>& elevation) {
+    std::vector<std::optional<Eigen::Vector3d>> r;
+    positions(t, sats, r);
+    elevation.assign(sats.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < sats.size() && i < r.size(); ++i)
+      if (r[i]) elevation[i] = frames::azimuthElevation(g, *r[i] - station).elevation_rad;
+  };
+}
+
 PreprocessingResult preprocess(const io::RinexObsData& data, const PreprocessingOptions& options,
-                               const SignalSelectionOptions& signals) {
-  return preprocess(selectSignals(data, signals), options);
+                               const SignalSelectionOptions& signals, const ElevationFunction& elevation) {
+  return preprocess(selectSignals(data, signals), options, elevation);
 }
 
 PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
-                               const PreprocessingOptions& opt) {
+                               const PreprocessingOptions& opt, const ElevationFunction& elevation) {
   PreprocessingResult res;
   auto& rep = res.report;
 
-  // Step 1: dual-frequency observations, per satellite in time order.
+  // Step 1: dual-frequency observations, per satellite in time order (with the sine of their
+  // elevation, when given).
   std::vector<Item> items;
-  for (std::size_t k = 0; k < epochs.size(); ++k)
+  const double sinFloor = std::sin(opt.noiseMinElevation_deg * M_PI / 180.0);
+  std::vector<std::string> names;
+  std::vector<double> el;
+  for (std::size_t k = 0; k < epochs.size(); ++k) {
+    if (elevation) {
+      names.clear();
+      for (const auto& o : epochs[k].sats) names.push_back(o.sat);
+      elevation(epochs[k].epoch, names, el);
+    }
     for (std::size_t j = 0; j < epochs[k].sats.size(); ++j) {
       ++rep.inputObservations;
       const auto& o = epochs[k].sats[j];
@@ -82,8 +171,10 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
       it.obs = &o;
       it.l1m = o.l1_m();
       it.l2m = o.l2_m();
+      if (elevation && j < el.size() && std::isfinite(el[j])) it.sinEl = std::max(std::sin(el[j]), sinFloor);
       items.push_back(it);
     }
+  }
 
   // Step 2: receiver clock jumps. Between consecutive epochs, code minus phase of every
   // satellite changes only by twice the ionospheric change and the code noise (metres); a
@@ -141,9 +232,13 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
     it.gf = it.l1m - it.l2m;
   }
 
-  // Step 3: arcs per satellite.
+  // Step 3: arcs per satellite, with the noise model when the elevations are known.
   std::map<std::string, std::vector<std::size_t>> bySat;
   for (std::size_t i = 0; i < items.size(); ++i) bySat[items[i].obs->sat].push_back(i);
+  NoiseModel noise;
+  if (elevation) noise = estimateNoise(items, bySat, epochs, opt);
+  rep.gfSigmaZenith_m = noise.gf_m;
+  rep.mwSigmaZenith_cycles = noise.mw_cycles;
   std::vector<ArcStats> arcs;
   for (auto& [sat, list] : bySat) {
     int arc = -1;
@@ -174,10 +269,11 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
         auto predict = [&](const time::Epoch& at) {
           return gn >= 2 ? g1 + (g1 - g2) * ((at - t1) / (t1 - t2)) : g1;
         };
-        auto allowed = [&](const time::Epoch& at) {
-          return opt.gfThreshold_m + opt.gfRate_m_per_s * (at - t1);
+        auto allowed = [&](const Item& x, const time::Epoch& at) {
+          return std::max(opt.gfThreshold_m, opt.gfSigmaFactor * noise.gf(x)) +
+                 opt.gfRate_m_per_s * (at - t1);
         };
-        bool gfJump = std::fabs(it.gf - predict(t)) > allowed(t);
+        bool gfJump = std::fabs(it.gf - predict(t)) > allowed(it, t);
         if (gfJump && n + 1 < list.size()) {
           // A slip shifts the next epochs too; a single bad phase does not: then this epoch
           // is an outlier and the arc goes on.
@@ -185,19 +281,20 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
           const time::Epoch tn = epochs[nx.epochPos].epoch;
           const bool nextLli = opt.useLli && ((nx.obs->lli1 | nx.obs->lli2) & 1);
           if (!nextLli && tn - t1 <= opt.maxGap_s &&
-              std::fabs(nx.gf - predict(tn)) <= allowed(tn)) {
+              std::fabs(nx.gf - predict(tn)) <= allowed(nx, tn)) {
             it.rejected = true;
             ++rep.counts["outlier gf"];
             continue;
           }
         }
         // Melbourne-Wuebbena: against the running mean of the arc.
-        const double thr =
+        const double thr = std::max(
             a.n >= static_cast<std::size_t>(opt.mwMinEpochs)
                 ? std::max(opt.mwMin_cycles,
                            opt.mwSigmaFactor * std::max(a.sigma(), opt.mwSigmaFloor_cycles))
-                : opt.mwInitial_cycles;
-        const bool mwJump = std::fabs(it.mw - a.mean) > thr;
+                : opt.mwInitial_cycles,
+            opt.mwSigmaFactor * noise.mw(it) * std::sqrt(1.0 + 1.0 / static_cast<double>(a.n)));
+        const bool mwJump = std::fabs(it.mw - a.wmean) > thr;
         if (mwJump && !gfJump) {
           // A slip moves all later epochs; an outlier only this one: look at the next epoch.
           bool confirmed = true;
@@ -205,7 +302,7 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
             const Item& nx = items[list[n + 1]];
             const bool nextLli = opt.useLli && ((nx.obs->lli1 | nx.obs->lli2) & 1);
             if (!nextLli && epochs[nx.epochPos].epoch - t <= opt.maxGap_s)
-              confirmed = std::fabs(nx.mw - a.mean) > thr;
+              confirmed = std::fabs(nx.mw - a.wmean) > thr;
           }
           if (!confirmed) {
             it.rejected = true;
@@ -228,7 +325,7 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
         arcs.push_back(a);
         gn = 0;
       }
-      arcs[static_cast<std::size_t>(arc)].add(it.mw);
+      arcs[static_cast<std::size_t>(arc)].add(it.mw, it.sinEl > 0 ? it.sinEl * it.sinEl : 1.0);
       it.arc = arc;
       lastT = t;
       lastL1 = o.codeL1;
@@ -297,8 +394,9 @@ PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
   }
   for (auto& a : arcs) {
     if (a.summary.epochs == 0) continue;
-    a.summary.mwMean_cycles = a.mean;
+    a.summary.mwMean_cycles = a.wmean;
     a.summary.mwStd_cycles = a.sigma();
+    a.summary.mwMeanSigma_cycles = a.sigmaOfMean();
     a.summary.mwCount = a.n;
     res.arcs.push_back(a.summary);
   }

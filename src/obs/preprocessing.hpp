@@ -18,9 +18,16 @@
 //     gfRate_m_per_s * dt);
 //  4. decimation to interval_s (epochs at multiples of it in the day);
 //  5. arcs with fewer than minArcEpochs output epochs are dropped.
-// The elevation mask is not applied here (it needs the geometry: the PPP does it).
+// The elevation mask is not applied here (it needs the geometry: the PPP does it). Given the
+// elevations (ElevationFunction), the GF and MW tests of step 3 also scale with the noise of the
+// station's own observations at each elevation (noise model below), so that the low,
+// noisy observations of a rising or setting satellite do not open arcs at noise.
+#include <Eigen/Core>
+
 #include <cstddef>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +56,16 @@ struct PreprocessingOptions {
   // escape both tests: the known blind spot of MW + GF.
   double gfThreshold_m = 0.10;
   double gfRate_m_per_s = 1.0e-4;
+  // Elevation-dependent noise (with elevations): sigma(e) = sigma_z / sin(e), the estimator's
+  // sin2 weighting, sigma_z estimated per system from all the station's epochs (1.4826 MAD of
+  // the zenith-normalised GF prediction residuals and of the MW epoch differences / sqrt 2,
+  // robust against the few slips). The GF allowed jump is then max(gfThreshold_m,
+  // gfSigmaFactor sigma_gf(e)) + gfRate_m_per_s dt, the MW threshold the larger of the rule
+  // above and mwSigmaFactor sigma_mw(e) sqrt(1 + 1/n) (n: the arc's epochs, the uncertainty
+  // of its mean). Neither can be tighter than without elevations.
+  double gfSigmaFactor = 5.0;
+  double noiseMinElevation_deg = 3.0;  // sin(e) taken at least at this elevation
+  std::size_t noiseMinSamples = 30;    // fewer samples of a system: no noise model for it
   bool useLli = true;              // LLI bit 0 on L1 or L2 starts a new arc
   // Receiver clock jumps (ms steps of the code, phase not following).
   bool repairClockJumps = true;
@@ -82,7 +99,11 @@ struct ArcSummary {
   time::Epoch start;               // the epoch (file sampling) at which the arc started
   std::size_t epochs = 0;          // output epochs
   std::string startReason;         // "first", "gap", "lli", "mw", "gf", "code change", ...
-  double mwMean_cycles = 0;        // over all epochs of the arc at the file's sampling
+  // MW over all epochs of the arc at the file's sampling: the mean (weighted by sin^2(e) when
+  // the elevations are known, else plain), its standard deviation (from the arc's own
+  // scatter), and the plain standard deviation of one epoch.
+  double mwMean_cycles = 0;
+  double mwMeanSigma_cycles = 0;
   double mwStd_cycles = 0;
   std::size_t mwCount = 0;
 };
@@ -103,6 +124,10 @@ struct PreprocessingReport {
   // "new arc code change", "clock jump repaired", ...
   std::map<std::string, std::size_t> counts;
   std::size_t arcs = 0;                // arcs kept
+  // The noise model at zenith per system (with elevations): the GF prediction residual (m)
+  // and the MW (wide-lane cycles) of one epoch; absent without elevations or samples.
+  std::map<char, double> gfSigmaZenith_m;
+  std::map<char, double> mwSigmaZenith_cycles;
 };
 
 struct PreprocessingResult {
@@ -112,11 +137,23 @@ struct PreprocessingResult {
   PreprocessingReport report;
 };
 
+// Elevations (rad) of the satellites sats seen at t from the station, written to elevation_rad
+// (resized by the function; NaN where unknown). Called once per epoch, in time order.
+using ElevationFunction = std::function<void(const time::Epoch& t, const std::vector<std::string>& sats,
+                                             std::vector<double>& elevation_rad)>;
+// Satellite ITRS positions (m) of sats at t, written to r (resized; nullopt where none).
+using ItrsPositions = std::function<void(const time::Epoch& t, const std::vector<std::string>& sats,
+                                         std::vector<std::optional<Eigen::Vector3d>>& r)>;
+// The elevations of those positions seen from station (ITRS, m; an a priori to a few metres).
+ElevationFunction elevationsFrom(ItrsPositions positions, const Eigen::Vector3d& station);
+
 PreprocessingResult preprocess(const io::RinexObsData& data,
                                const PreprocessingOptions& options = {},
-                               const SignalSelectionOptions& signals = {});
+                               const SignalSelectionOptions& signals = {},
+                               const ElevationFunction& elevation = {});
 // The same on already selected signals (epochIndex/epoch taken from them).
 PreprocessingResult preprocess(const std::vector<SelectedEpoch>& epochs,
-                               const PreprocessingOptions& options = {});
+                               const PreprocessingOptions& options = {},
+                               const ElevationFunction& elevation = {});
 
 }  // namespace michi::obs

@@ -70,7 +70,7 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
       arc.sat = satOf.emplace(sum.sat, satOf.size()).first->second;
       arc.group = groupOf.emplace(std::make_pair(s, sum.sat[0]), groupOf.size()).first->second;
       arc.mw = sum.mwMean_cycles;
-      arc.mwSigma = sum.mwStd_cycles / std::sqrt(static_cast<double>(sum.mwCount));
+      arc.mwSigma = sum.mwMeanSigma_cycles;
       net.arcs.push_back(arc);
     }
   }

@@ -182,6 +182,21 @@ bool NetworkOrbits::stateGcrs(const std::string& sat, const time::Epoch& t, Eige
   return true;
 }
 
+void NetworkOrbits::positionsItrs(const time::Epoch& t, const std::vector<std::string>& sats,
+                                  std::vector<std::optional<Eigen::Vector3d>>& r) const {
+  r.assign(sats.size(), std::nullopt);
+  std::optional<Eigen::Matrix3d> toItrs;
+  for (std::size_t i = 0; i < sats.size(); ++i) {
+    const NetworkSatellite* s = find(sats[i]);
+    if (!s || !s->skip.empty()) continue;
+    // Before the first propagation of the arc, the a priori fit's trajectory.
+    const auto& traj = s->trajectory.segments().empty() ? s->aprioriFit.trajectory : s->trajectory;
+    if (traj.segments().empty() || t < traj.start() || traj.end() < t) continue;
+    if (!toItrs) toItrs = env_.itrsToGcrs(t).transpose();
+    r[i] = *toItrs * traj.at(t, false).position;
+  }
+}
+
 std::optional<double> NetworkOrbits::clock_s(const std::string& sat, const time::Epoch& t) const {
   const NetworkSatellite* s = find(sat);
   if (!s || !s->skip.empty()) return std::nullopt;

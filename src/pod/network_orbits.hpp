@@ -89,6 +89,9 @@ class NetworkOrbits final : public detail::SatelliteSource {
                  Eigen::Vector3d* v) const override;
   std::optional<double> clock_s(const std::string& sat, const time::Epoch& t) const override;
   std::string missing(const std::string& sat) const override;
+  // The arc's positions rotated to the ITRS (one rotation for all of them).
+  void positionsItrs(const time::Epoch& t, const std::vector<std::string>& sats,
+                     std::vector<std::optional<Eigen::Vector3d>>& r) const override;
 
   // Partials of the satellite position at t w.r.t. its orbit parameters (3 x n, GCRS).
   Eigen::MatrixXd positionPartials(const std::string& sat, const time::Epoch& t) const;

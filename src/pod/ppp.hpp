@@ -181,6 +181,9 @@ struct PppResult {
   double isb_m = 0.0;                // GPS-QZSS code bias (0 if no QZSS)
   std::map<std::string, std::size_t> rejected;  // by reason (observations)
   std::map<std::string, std::size_t> preprocessing;  // obs::PreprocessingReport::counts
+  // The preprocessing's noise model at zenith per system ("G"): GF prediction residual (m), MW
+  // (wide-lane cycles); obs::PreprocessingReport.
+  std::map<std::string, double> noiseGfZenith_m, noiseMwZenith_cycles;
   std::vector<std::string> warnings;
   std::vector<std::string> skippedSatellites;   // without orbit/clock products
   std::vector<std::string> antennaFallbacks;    // e.g. "J03: QZS-2 (J002) PCO"

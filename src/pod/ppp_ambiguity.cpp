@@ -45,7 +45,7 @@ std::vector<Arc> candidateArcs(const PppArOptions& ar, const PreparedStation& st
     x.arc = a;
     x.system = sys;
     x.mw = s.mwMean_cycles;
-    x.mwSigma = s.mwStd_cycles / std::sqrt(static_cast<double>(s.mwCount));
+    x.mwSigma = s.mwMeanSigma_cycles;
     out.push_back(x);
   }
   return out;
@@ -59,6 +59,13 @@ double circularMean(const std::vector<std::pair<double, double>>& v) {
     c += w * std::cos(2.0 * M_PI * x);
   }
   return std::atan2(s, c) / (2.0 * M_PI);
+}
+
+// 1.4826 x the median of the absolute fractions: their standard deviation, robust.
+double robustScatter(std::vector<double> frac) {
+  const auto mid = frac.begin() + static_cast<std::ptrdiff_t>(frac.size() / 2);
+  std::nth_element(frac.begin(), mid, frac.end());
+  return 1.4826 * *mid;
 }
 
 // Wide-lane per system: the receiver bias (twice: the second time without the arcs more than
@@ -123,13 +130,18 @@ void fixSystem(const PppArOptions& ar, const std::vector<std::size_t>& members, 
   // Floats that scatter about integers by more than ar_nl_max_scatter_cycles (robust: 1.4826 MAD of the
   // fractions) are not fixed at all, as in the network (pod/ambiguity_resolution.cpp): the
   // products' satellite model (antenna offsets, attitude) or clocks differ from michi's, and a
-  // search would return integers that pass the ratio test and are wrong.
-  std::vector<double> frac(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) frac[static_cast<std::size_t>(i)] = std::abs(cycleFraction(d(i)));
-  std::nth_element(frac.begin(), frac.begin() + n / 2, frac.end());
-  const double scatter = 1.4826 * frac[static_cast<std::size_t>(n / 2)];
+  // search would return integers that pass the ratio test and are wrong. Only floats known to
+  // better than half that limit can show it: early in a static run (sigma 0.3 cycle) any
+  // products scatter so, and the search's success rate is what keeps them float.
+  std::vector<double> frac, fracAll;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    fracAll.push_back(std::abs(cycleFraction(d(i))));
+    if (std::sqrt(q(i, i)) <= 0.5 * ar.nlMaxScatter_cycles) frac.push_back(fracAll.back());
+  }
+  const bool guard = frac.size() >= 3;
+  const double scatter = robustScatter(guard ? frac : fracAll);
   out.report.narrowLaneScatter_cycles[std::string(1, arcs[ref].system)] = scatter;
-  if (n >= 3 && scatter > ar.nlMaxScatter_cycles) {
+  if (guard && scatter > ar.nlMaxScatter_cycles) {
     out.report.warnings.push_back(fmt::format(
         "{}: narrow-lane floats scatter by {:.2f} cycles about integers (> {:.2f}): not fixed (satellite antenna "
         "model, attitude or clocks of the products differ from michi's?)",

@@ -40,6 +40,10 @@ class SatelliteSource {
   virtual std::optional<double> clock_s(const std::string& sat, const time::Epoch& t) const = 0;
   // Why has(sat) is false, for the warning ("no orbit", "no clock").
   virtual std::string missing(const std::string& sat) const = 0;
+  // ITRS positions (m) of the centres of mass of sats at t (nullopt where none), for geometry
+  // before the estimation (the preprocessing's elevations); resizes r.
+  virtual void positionsItrs(const time::Epoch& t, const std::vector<std::string>& sats,
+                             std::vector<std::optional<Eigen::Vector3d>>& r) const = 0;
 };
 
 // The precise products of PPP: SP3 orbits (ITRS, rotated to GCRS with the environment) and
@@ -59,6 +63,11 @@ class PreciseSatelliteSource final : public SatelliteSource {
   }
   std::string missing(const std::string& sat) const override {
     return eph_.hasOrbit(sat) ? "clock in the products" : "orbit in the products";
+  }
+  // The SP3 positions themselves (no environment needed).
+  void positionsItrs(const time::Epoch& t, const std::vector<std::string>& sats,
+                     std::vector<std::optional<Eigen::Vector3d>>& r) const override {
+    eph_.positions(t, sats, r);
   }
 
  private:

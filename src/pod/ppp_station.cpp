@@ -22,7 +22,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // The dual-frequency IF observations at the processing interval.
 obs::PreprocessingResult preprocessObservations(const io::RinexObsData& data, const PppOptions& opt,
-                                                const Reporter& rep) {
+                                                const Reporter& rep, const obs::ElevationFunction& elevation) {
   obs::PreprocessingOptions po;
   po.interval_s = opt.interval_s;
   po.maxGap_s = std::max(opt.maxGap_s, 2.0 * opt.interval_s);
@@ -34,7 +34,7 @@ obs::PreprocessingResult preprocessObservations(const io::RinexObsData& data, co
   obs::SignalSelectionOptions signals;
   if (auto it = signals.systems.find('G'); it != signals.systems.end())
     it->second.code1 = {"C1W", "P1", "C1C", "C1"};
-  return obs::preprocess(data, po, signals);
+  return obs::preprocess(data, po, signals, elevation);
 }
 
 // Receiver antenna (a missing one: zero offsets, as the brief's fallback; warned).
@@ -357,13 +357,21 @@ PreparedStation readStation(const std::vector<std::filesystem::path>& files, con
   st.header = data.header;
   st.name = data.header.markerName;
   res.receiverAntenna = data.header.antennaType;
-  obs::PreprocessingResult pre = preprocessObservations(data, opt, rep);
+  if (data.epochs.empty()) throw Error(observations.string() + ": no observations");
+  // The a priori position first: the preprocessing's slip tests scale with the elevations.
+  st.apriori = aprioriPosition(observations, data, tables, data.epochs.front().epoch, aprioriOverride, rep);
+  obs::PreprocessingResult pre = preprocessObservations(
+      data, opt, rep,
+      obs::elevationsFrom([&source](const time::Epoch& t, const std::vector<std::string>& sats,
+                                    std::vector<std::optional<Eigen::Vector3d>>& r) { source.positionsItrs(t, sats, r); },
+                          st.apriori));
   res.preprocessing = pre.report.counts;
+  for (const auto& [sys, v] : pre.report.gfSigmaZenith_m) res.noiseGfZenith_m[std::string(1, sys)] = v;
+  for (const auto& [sys, v] : pre.report.mwSigmaZenith_cycles) res.noiseMwZenith_cycles[std::string(1, sys)] = v;
   if (pre.observations.empty()) throw Error(observations.string() + ": no dual-frequency observations");
   if (tables.biases) applyBiases(*tables.biases, pre, st, rep);
   st.rcvAnt = receiverAntenna(tables.antennas, data.header.antennaType, rep);
   const time::Epoch firstObs = pre.observations.front().epoch;
-  st.apriori = aprioriPosition(observations, data, tables, firstObs, aprioriOverride, rep);
   st.blq = oceanLoading(tables, rep);
   SatelliteRegistry registry(source, tables, firstObs, rep);
   collectCandidates(pre, opt, registry, res, st.cand, st.epochs);

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "obs/gnss_signals.hpp"
+#include "obs/precise_ephemeris.hpp"
 #include "support/gps_time.hpp"
 #include "support/test_data.hpp"
 
@@ -53,6 +54,16 @@ std::vector<ArcSummary> arcsOf(const PreprocessingResult& r, const std::string& 
   for (const auto& a : r.arcs)
     if (a.sat == sat) out.push_back(a);
   return out;
+}
+
+constexpr const char* kCodSp3 = "sp3/2020_176-177/COD0MGXFIN_20201770000_01D_05M_ORB.SP3";
+
+// The elevations seen from ESBC (its RINEX header position) with the CODE orbits of the day.
+ElevationFunction esbcElevations() {
+  static const PreciseEphemeris eph({test::dataFile(kCodSp3)}, {}, gpsScales());
+  return elevationsFrom([](const time::Epoch& t, const std::vector<std::string>& sats,
+                           std::vector<std::optional<Eigen::Vector3d>>& r) { eph.positions(t, sats, r); },
+                        esbc().header.approxPosition_m);
 }
 
 // G05 is tracked from the first epoch of the day for 2 h 20 min without a slip (baseline:
@@ -286,6 +297,46 @@ TEST(Preprocessing, Rinex2File) {
   std::sort(sd.begin(), sd.end());
   EXPECT_LT(sd[sd.size() / 2], 0.8);
   EXPECT_GT(r.report.counts.at("new arc lli"), 100u);
+}
+
+}  // namespace michi::obs
+
+namespace michi::obs {
+
+// The noise model on the real ESBC day (PolaRx5, 30 s), elevations from the CODE orbits. The
+// model can only loosen the tests, so the arcs are at most those without it, and the injected
+// 1-cycle slips of InjectedOneCycleSlipsFoundAtTheirEpoch (G05 at 00:50 and 00:52:30, 40-45 deg
+// of elevation) are still found at their epoch. The noise at zenith is that of a geodetic
+// receiver: GF prediction residual of a few mm (ESBC: 99 % of all residuals below 2.5 cm, see
+// PreprocessingOptions), MW epoch differences far below the 0.22-cycle median arc scatter of
+// MelbourneWuebbenaStablePerArc (the receiver smooths its code and multipath varies over
+// minutes: the arc scatter, not the epoch noise, then sets the MW threshold).
+TEST(Preprocessing, NoiseModelWithRealElevations) {
+  MICHI_REQUIRE_DATA(kEsbcCrx);
+  MICHI_REQUIRE_DATA(kCodSp3);
+  const PreprocessingResult r = preprocess(esbc(), {}, {}, esbcElevations());
+  for (const char sys : {'G', 'J'}) {
+    SCOPED_TRACE(std::string(1, sys));
+    ASSERT_TRUE(r.report.gfSigmaZenith_m.count(sys));
+    std::printf("ESBC %c: GF residual %.2f mm, MW %.3f cycles at zenith\n", sys,
+                1e3 * r.report.gfSigmaZenith_m.at(sys), r.report.mwSigmaZenith_cycles.at(sys));
+    EXPECT_GT(r.report.gfSigmaZenith_m.at(sys), 0.0005);
+    EXPECT_LT(r.report.gfSigmaZenith_m.at(sys), 0.008);
+    EXPECT_GT(r.report.mwSigmaZenith_cycles.at(sys), 0.02);
+    EXPECT_LT(r.report.mwSigmaZenith_cycles.at(sys), 0.22);
+  }
+  EXPECT_LE(r.arcs.size(), baseline().arcs.size());
+  EXPECT_GE(r.arcs.size() + 5, baseline().arcs.size());
+  for (const char* type : {"L1C", "L2W"}) {
+    for (const std::size_t k : {100u, 105u}) {
+      SCOPED_TRACE(std::string(type) + " at epoch " + std::to_string(k));
+      auto d = esbc();
+      inject(d, kSat, type, k, 1.0);
+      const auto arcs = arcsOf(preprocess(d, {}, {}, esbcElevations()), kSat);
+      ASSERT_EQ(arcs.size(), arcsOf(r, kSat).size() + 1);
+      EXPECT_EQ(arcs[1].start, d.epochs[k].epoch);
+    }
+  }
 }
 
 }  // namespace michi::obs

@@ -19,13 +19,18 @@
 // the narrow-lane floats scatter by 0.43 cycle about integers: CODE's 2021 products are IGS14
 // (igs14.atx satellite PCOs; e.g. the IIF z offset 1501.8 mm there, 1421.5 mm in the igs20
 // file used here: 0.75 narrow-lane cycle), their 5 min clocks are interpolated to 30 s (the
-// GPS phase RMS 2.6 cm, QZSS 1.1 cm), and the receiver antenna is uncalibrated. The guard
-// then refuses the narrow-lane fix (an unguarded LAMBDA fixed 4 with ratio 3.3, and those moved
-// the position by 9.5 cm). So these tests assert: the run completes, the wide-lanes are fixed,
-// no narrow-lane is fixed (no wrong fix), the position stays the float one, within 10 cm
-// horizontally of PRIDE's mean (measured: static E +9.0 N -3.1 U(-PCO) -0.6 cm, kinematic mean
-// E +8.0 N -0.8 U(-PCO) -4.6 cm). PRIDE's mean is 3.35 cm from CCJ2 of the IGS20 weekly SINEX
-// (igs20P2131, 2020:316, with its velocity); michi's static position 9.07 cm.
+// GPS phase RMS 2.6 cm, QZSS 1.1 cm), and the receiver antenna is uncalibrated. In the static
+// run the floats are precise (sigma 0.04-0.12 cycle) and the guard refuses the narrow-lane fix.
+// So the static test asserts: the run completes, the wide-lanes are fixed, no narrow-lane is
+// fixed (no wrong fix), the position stays the float one, within 10 cm horizontally of PRIDE's
+// mean (measured: E +9.0 N -3.1 U(-PCO) -0.6 cm). PRIDE's mean is 3.35 cm from CCJ2 of the
+// IGS20 weekly SINEX (igs20P2131, 2020:316, with its velocity); michi's static position 9.07 cm.
+// The kinematic floats are less precise (0.07-0.41 cycle: the epoch positions take up part of
+// the model errors): the guard judges only the three of sigma <= 0.1 cycle (scatter 0.18) and
+// LAMBDA fixes 4 with ratio 3.3 (2026-12-21, the guard before looked at all floats and refused).
+// Whether those integers are right is judged by PRIDE's independent fixed solution: a right
+// fix moves the kinematic mean to within 3 cm of it horizontally (float: E +8.0 N -0.8 cm;
+// fixed: E +1.0 N +2.1 cm), and the phase RMS does not grow (2.345 -> 2.351 cm).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,7 +108,9 @@ Eigen::Vector3d minusPride(const Eigen::Vector3d& p) {
 }
 
 
-void expectGuardedResult(const PppResult& r) {
+// The wide-lanes of the 11 GPS arcs with every OSB fixed, QZSS float, the position within 10 cm
+// horizontally of PRIDE's mean, a narrow-lane fix (if any) within 3 cm.
+void expectWideLanesAndPosition(const PppResult& r) {
   ASSERT_TRUE(r.ar.attempted);
   EXPECT_EQ(r.ar.ambiguities, 16u);  // 12 GPS + 4 QZSS arcs: QZSS has no phase OSB, stays float
   EXPECT_EQ(r.ar.integerArcs, 11u);
@@ -111,17 +118,23 @@ void expectGuardedResult(const PppResult& r) {
   ASSERT_TRUE(r.ar.floatSatellites.count("J01"));
   EXPECT_NE(r.ar.floatSatellites.at("J01").find("L1C"), std::string::npos);
   ASSERT_TRUE(r.ar.narrowLaneScatter_cycles.count("G"));
-  EXPECT_GT(r.ar.narrowLaneScatter_cycles.at("G"), 0.3);
-  EXPECT_EQ(r.ar.narrowLaneFixed, 0u) << "a narrow-lane fix on floats 0.4 cycle off integers is a wrong fix";
-  EXPECT_DOUBLE_EQ(r.ar.fixedFraction, 0.0);
-  EXPECT_LT((r.position_m - r.ar.floatPosition_m).norm(), 1e-6);
   const Eigen::Vector3d d = minusPride(r.position_m);
   std::cout << fmt::format("{}: minus PRIDE E {:.4f} N {:.4f} U(-PCO) {:.4f} m\n", r.kinematic ? "kinematic" : "static",
                            d.x(), d.y(), d.z());
   EXPECT_LT(d.head<2>().norm(), 0.10);
   if (r.ar.narrowLaneFixed > 0) {
     EXPECT_LT(d.head<2>().norm(), 0.03);  // a right fix is within 3 cm
+    EXPECT_LT(r.phaseRms_m, 1.05 * r.ar.floatPhaseRms_m);
   }
+}
+
+// The static run: floats precise and 0.4 cycle off integers, so the guard refuses them.
+void expectGuardedResult(const PppResult& r) {
+  expectWideLanesAndPosition(r);
+  EXPECT_GT(r.ar.narrowLaneScatter_cycles.at("G"), 0.3);
+  EXPECT_EQ(r.ar.narrowLaneFixed, 0u) << "a narrow-lane fix on floats 0.4 cycle off integers is a wrong fix";
+  EXPECT_DOUBLE_EQ(r.ar.fixedFraction, 0.0);
+  EXPECT_LT((r.position_m - r.ar.floatPosition_m).norm(), 1e-6);
 }
 
 }  // namespace
@@ -141,10 +154,10 @@ TEST(PppAr, Ccj2StaticWideLanesFixedNarrowLanesGuarded) {
   EXPECT_LT((kPrideKinematicMean - *p).norm(), 0.10);
 }
 
-TEST(PppAr, Ccj2KinematicWideLanesFixedNarrowLanesGuarded) {
+TEST(PppAr, Ccj2KinematicWideLanesFixedNarrowLanesCloseToPride) {
   MICHI_REQUIRE_CCJ2_DATA();
   const PppResult r = runPpp(ccj2Inputs(), arOptions(true), test::realEnvironment());
-  expectGuardedResult(r);
+  expectWideLanesAndPosition(r);
   EXPECT_GE(r.kinematicPositions.size(), 118u);  // 119 of the 120 epochs have used observations
   EXPECT_EQ(r.ar.floatKinematic.size(), r.kinematicPositions.size());
 }

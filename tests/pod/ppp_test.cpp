@@ -22,6 +22,7 @@
 
 #include "frames/geodetic.hpp"
 #include "io/rinex_obs.hpp"
+#include "obs/precise_ephemeris.hpp"
 #include "obs/preprocessing.hpp"
 #include "support/real_environment.hpp"
 #include "support/test_data.hpp"
@@ -94,7 +95,13 @@ double codeNoiseFromObservations(const PppResult& r, const PppOptions& opt) {
   po.minArcEpochs = opt.minArcEpochs;
   obs::SignalSelectionOptions signals;
   signals.systems['G'].code1 = {"C1W", "P1", "C1C", "C1"};
-  const obs::PreprocessingResult pre = obs::preprocess(data, po, signals);
+  // The same arcs as the PPP's: its elevations (a priori position, the SP3 orbits).
+  const obs::PreciseEphemeris eph(grgInputs().sp3, {}, *test::realTimeScales());
+  const obs::PreprocessingResult pre = obs::preprocess(
+      data, po, signals,
+      obs::elevationsFrom([&eph](const time::Epoch& t, const std::vector<std::string>& sats,
+                                 std::vector<std::optional<Eigen::Vector3d>>& x) { eph.positions(t, sats, x); },
+                          r.apriori_m));
   std::map<std::pair<int, time::Epoch>, double> cmc;
   for (const auto& o : pre.observations) cmc[{o.arc, o.epoch}] = o.code_m - o.phase_m;
   std::map<int, std::pair<double, int>> mean;

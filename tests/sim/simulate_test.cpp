@@ -25,6 +25,7 @@
 #include "frames/geodetic.hpp"
 #include "io/rinex_obs.hpp"
 #include "obs/gnss_signals.hpp"
+#include "obs/precise_ephemeris.hpp"
 #include "obs/preprocessing.hpp"
 #include "pod/ppp.hpp"
 #include "sim/apriori_orbit.hpp"
@@ -393,25 +394,89 @@ TEST(Simulate, EventsLeaveTheNoiseOfTheCleanRun) {
   EXPECT_GT(values, 10000u);
 }
 
+namespace {
+
+// The elevations of the preprocessing's noise model from the truth SP3 and the station's
+// truth position.
+obs::ElevationFunction truthElevations(const obs::PreciseEphemeris& eph, const Eigen::Vector3d& station) {
+  return obs::elevationsFrom(
+      [&eph](const time::Epoch& t, const std::vector<std::string>& sats, std::vector<std::optional<Eigen::Vector3d>>& r) {
+        eph.positions(t, sats, r);
+      },
+      station);
+}
+
+}  // namespace
+
+// The preprocessing's noise model (obs/preprocessing.hpp) on a clean simulated 30 s day, whose
+// noise is known: white, per carrier 3 mm (phase) and 0.3 m (code) over sin(e). Expected at
+// zenith: the GF prediction residual g_k - 2 g_(k-1) + g_(k-2) of g = L1 - L2 has sqrt(6 x 2)
+// x 3 mm = 10.39 mm; MW (Melbourne-Wuebbena, in wide-lane cycles of 0.8619 m) has
+// sqrt((f1^2 + f2^2) (0.3^2 / (f1 + f2)^2 + 0.003^2 / (f1 - f2)^2)) / 0.8619 = 0.2488 cycles
+// (L1/L2 for GPS and QZSS alike). With the elevations no arc opens at noise; without them the
+// fixed 10 cm GF and 2-cycle initial MW thresholds open arcs on the low, noisy ends of passes.
+TEST(Simulate, PreprocessingNoiseModelRecoversTheSimulatedNoise) {
+  MICHI_REQUIRE_SIM_DATA();
+  const auto dir = test::tempDir("sim_noise");
+  const SimulationSummary s = simulate(inputs(dir, {"DGAR", "KOKB"}), options(6.0, 30.0), *test::realTimeScales(), environment());
+  const auto& scales = *test::realTimeScales();
+  const obs::PreciseEphemeris eph({test::dataFile(kSp3)}, {}, scales);
+  const double f1 = obs::kFrequencyL1, f2 = obs::kFrequencyL2;
+  const double mwSigma = std::sqrt((f1 * f1 + f2 * f2) * (0.09 / ((f1 + f2) * (f1 + f2)) + 9e-6 / ((f1 - f2) * (f1 - f2)))) /
+                         (obs::kSpeedOfLight / (f1 - f2));
+  EXPECT_NEAR(mwSigma, 0.2488, 1e-4);
+  std::size_t falseWithout = 0;
+  for (const auto& st : s.stations) {
+    SCOPED_TRACE(st.code);
+    const io::RinexObsData data = io::readRinexObs(st.file, scales);
+    obs::PreprocessingOptions po;
+    po.interval_s = 0.0;
+    const auto count = [](const obs::PreprocessingResult& r, const char* k) {
+      const auto it = r.report.counts.find(k);
+      return it == r.report.counts.end() ? std::size_t{0} : it->second;
+    };
+    const obs::PreprocessingResult without = obs::preprocess(data, po);
+    falseWithout += count(without, "new arc mw") + count(without, "new arc gf");
+    const obs::PreprocessingResult with = obs::preprocess(data, po, {}, truthElevations(eph, st.position_m));
+    EXPECT_EQ(count(with, "new arc mw") + count(with, "new arc gf"), 0u);
+    for (const char sys : {'G', 'J'}) {
+      SCOPED_TRACE(std::string(1, sys));
+      ASSERT_TRUE(with.report.gfSigmaZenith_m.count(sys));
+      std::printf("%s %c: GF residual %.2f mm, MW %.4f cycles at zenith; arcs opened at noise %zu without, %zu with\n",
+                  st.code.c_str(), sys, 1e3 * with.report.gfSigmaZenith_m.at(sys), with.report.mwSigmaZenith_cycles.at(sys),
+                  count(without, "new arc mw") + count(without, "new arc gf"), count(with, "new arc mw") + count(with, "new arc gf"));
+      EXPECT_NEAR(with.report.gfSigmaZenith_m.at(sys), 0.01039, 0.0008);
+      EXPECT_NEAR(with.report.mwSigmaZenith_cycles.at(sys), mwSigma, 0.02);
+    }
+    EXPECT_TRUE(without.report.gfSigmaZenith_m.empty());
+  }
+  EXPECT_GT(falseWithout, 0u);
+}
+
 // Injected cycle slips, code outliers and clock jumps are found by michi's preprocessing at
 // their epochs: a new arc (MW or GF) at the slip epoch, the outlier epoch rejected, the jump
-// repaired. Asserted: every clock jump, >= 90 % of the slips and of the outliers.
-TEST(Simulate, PreprocessingFindsInjectedEvents) {
+// repaired. Asserted: every clock jump, >= 90 % of the slips and of the outliers, with and
+// without the elevations of the noise model.
+class SimulatedEvents : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SimulatedEvents, PreprocessingFindsInjectedEvents) {
   MICHI_REQUIRE_SIM_DATA();
   SimulationOptions o = options(6.0, 30.0);
   o.slipsPerStation = 10;
   o.outlierRate = 0.002;
   o.clockJumpsPerStation = 2;
-  const auto dir = test::tempDir("sim_events");
+  const auto dir = test::tempDir(GetParam() ? "sim_events_el" : "sim_events");
   const SimulationSummary s = simulate(inputs(dir, {"DGAR", "KOKB"}), o, *test::realTimeScales(), environment());
   const nlohmann::json events = readJson(dir / "truth/events.json");
   const auto& scales = *test::realTimeScales();
+  const obs::PreciseEphemeris eph({test::dataFile(kSp3)}, {}, scales);
   std::map<std::string, std::size_t> injected, found;
   for (const auto& st : s.stations) {
     const io::RinexObsData data = io::readRinexObs(st.file, scales);
     obs::PreprocessingOptions po;
     po.interval_s = 0.0;  // every epoch
-    const obs::PreprocessingResult pre = obs::preprocess(data, po);
+    const obs::PreprocessingResult pre =
+        GetParam() ? obs::preprocess(data, po, {}, truthElevations(eph, st.position_m)) : obs::preprocess(data, po);
     std::set<std::pair<std::string, std::string>> arcStarts, kept;
     for (const auto& a : pre.arcs)
       if (a.startReason == "mw" || a.startReason == "gf") arcStarts.insert({a.sat, scales.iso(a.start, time::TimeScale::GPST, 1)});
@@ -435,6 +500,9 @@ TEST(Simulate, PreprocessingFindsInjectedEvents) {
   EXPECT_GE(found["slip"], 18u);
   EXPECT_GE(static_cast<double>(found["outlier"]), 0.9 * static_cast<double>(injected["outlier"]));
 }
+
+INSTANTIATE_TEST_SUITE_P(Simulate, SimulatedEvents, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "WithElevations" : "WithoutElevations"; });
 
 }  // namespace michi::sim
 
