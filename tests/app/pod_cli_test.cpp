@@ -113,6 +113,14 @@ TEST(CliPod, SimulatedNetworkAgainstTruth) {
     }
   }
   EXPECT_EQ(used, 13);
+  // The preprocessing saw the elevations (from the a priori fit's orbits): its noise model
+  // recovers the simulated MW noise, sqrt((f1^2 + f2^2) (0.3^2 / (f1 + f2)^2 + 0.003^2 /
+  // (f1 - f2)^2)) / 0.8619 m = 0.2488 cycles at zenith (tests/sim/simulate_test.cpp).
+  std::vector<double> mw;
+  for (const auto& s : j["stations"])
+    if (s["used"].get<bool>()) mw.push_back(s["preprocessing_noise"]["G"]["mw_zenith_cycles"].get<double>());
+  ASSERT_EQ(mw.size(), 13u);
+  EXPECT_NEAR(median(mw), 0.2488, 0.02);
   const auto& v = j["validation"];
   const double med = v["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>();
   EXPECT_LT(med, 0.20);
