@@ -9,12 +9,10 @@
 # Usage: scripts/bench-pod.sh [michi-binary] [workdir]     (default build/michi, bench-pod/)
 # Environment: MICHI_DATA (default ../shared/data), BENCH_SITES=A,B,.. (a sub-network, for a
 # quick check), BENCH_POD_ARGS (extra `michi pod` arguments, e.g. "--systems G"), BENCH_SIM (the
-# simulation folder, default WORKDIR/sim: another run's, to share one simulation).
-#
-# A priori orbits: issue 10 wants `michi fit` to the broadcast orbits of the day's real
-# navigation files (obs/2020_177/*_MN.rnx.gz); `michi pod` takes only SP3 a priori today, so the
-# perturbed SP3 that `michi simulate` writes (DIR/apriori/, metres off the truth) is used
-# (an `--apriori-nav` is future work).
+# simulation folder, default WORKDIR/sim: another run's, to share one simulation), BENCH_APRIORI
+# (sim: the perturbed SP3 that `michi simulate` writes, metres off the truth, the default; nav:
+# the broadcast orbits of the day's real navigation files obs/2020_177/{ESBC,MOJN}*_MN.rnx.gz,
+# as issue 10 acceptance 1 states, fitted by `michi pod` itself).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 michi="$(realpath "${1:-$root/build/michi}")"
@@ -49,11 +47,17 @@ else
   echo "$key" > "$sim/.complete"
 fi
 nobs=$(ls "$sim/obs" | wc -l)
-apriori=("$sim"/apriori/*.SP3)
-echo "   $nobs observation files; a priori ${apriori[*]}"
-echo "   NOTE: a priori = the perturbed SP3 of michi simulate (truth + seeded 1-2 m / 1 mm/s initial-state"
-echo "   error), not a fit to the real broadcast navigation files as issue 10 asks: michi pod takes SP3"
-echo "   a priori only (--apriori-nav is future work)."
+case "${BENCH_APRIORI:-sim}" in
+  sim)
+    apriori=("$sim"/apriori/*.SP3)
+    echo "   $nobs observation files; a priori ${apriori[*]}"
+    echo "   (the perturbed SP3 of michi simulate: truth + seeded 1-2 m / 1 mm/s initial-state error;"
+    echo "   BENCH_APRIORI=nav for the real broadcast navigation files of the day)" ;;
+  nav)
+    apriori=("$data/obs/2020_177/ESBC00DNK_R_20201770000_01D_MN.rnx.gz" "$data/obs/2020_177/MOJN00DNK_R_20201770000_01D_MN.rnx.gz")
+    echo "   $nobs observation files; a priori the real broadcast navigation files ${apriori[*]}" ;;
+  *) echo "bench-pod: BENCH_APRIORI must be sim or nav" >&2; exit 1 ;;
+esac
 echo
 # shellcheck disable=SC2206
 extra=(${BENCH_POD_ARGS:-})
