@@ -7,6 +7,7 @@
 
 #include "frames/geodetic.hpp"
 #include "obs/gnss_signals.hpp"
+#include "obs/precise_ephemeris.hpp"
 
 namespace michi::obs {
 
@@ -134,6 +135,12 @@ ElevationFunction elevationsFrom(ItrsPositions positions, const Eigen::Vector3d&
     for (std::size_t i = 0; i < sats.size() && i < r.size(); ++i)
       if (r[i]) elevation[i] = frames::azimuthElevation(g, *r[i] - station).elevation_rad;
   };
+}
+
+ElevationFunction elevationsFrom(const PreciseEphemeris& eph, const Eigen::Vector3d& station) {
+  return elevationsFrom([&eph](const time::Epoch& t, const std::vector<std::string>& sats,
+                               std::vector<std::optional<Eigen::Vector3d>>& r) { eph.positions(t, sats, r); },
+                        station);
 }
 
 PreprocessingResult preprocess(const io::RinexObsData& data, const PreprocessingOptions& options,

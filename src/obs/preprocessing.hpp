@@ -146,6 +146,9 @@ using ItrsPositions = std::function<void(const time::Epoch& t, const std::vector
                                          std::vector<std::optional<Eigen::Vector3d>>& r)>;
 // The elevations of those positions seen from station (ITRS, m; an a priori to a few metres).
 ElevationFunction elevationsFrom(ItrsPositions positions, const Eigen::Vector3d& station);
+// The same with the positions of precise orbits (kept by reference: eph must outlive the function).
+class PreciseEphemeris;
+ElevationFunction elevationsFrom(const PreciseEphemeris& eph, const Eigen::Vector3d& station);
 
 PreprocessingResult preprocess(const io::RinexObsData& data,
                                const PreprocessingOptions& options = {},

@@ -61,9 +61,7 @@ constexpr const char* kCodSp3 = "sp3/2020_176-177/COD0MGXFIN_20201770000_01D_05M
 // The elevations seen from ESBC (its RINEX header position) with the CODE orbits of the day.
 ElevationFunction esbcElevations() {
   static const PreciseEphemeris eph({test::dataFile(kCodSp3)}, {}, gpsScales());
-  return elevationsFrom([](const time::Epoch& t, const std::vector<std::string>& sats,
-                           std::vector<std::optional<Eigen::Vector3d>>& r) { eph.positions(t, sats, r); },
-                        esbc().header.approxPosition_m);
+  return elevationsFrom(eph, esbc().header.approxPosition_m);
 }
 
 // G05 is tracked from the first epoch of the day for 2 h 20 min without a slip (baseline:

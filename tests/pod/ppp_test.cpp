@@ -97,11 +97,7 @@ double codeNoiseFromObservations(const PppResult& r, const PppOptions& opt) {
   signals.systems['G'].code1 = {"C1W", "P1", "C1C", "C1"};
   // The same arcs as the PPP's: its elevations (a priori position, the SP3 orbits).
   const obs::PreciseEphemeris eph(grgInputs().sp3, {}, *test::realTimeScales());
-  const obs::PreprocessingResult pre = obs::preprocess(
-      data, po, signals,
-      obs::elevationsFrom([&eph](const time::Epoch& t, const std::vector<std::string>& sats,
-                                 std::vector<std::optional<Eigen::Vector3d>>& x) { eph.positions(t, sats, x); },
-                          r.apriori_m));
+  const obs::PreprocessingResult pre = obs::preprocess(data, po, signals, obs::elevationsFrom(eph, r.apriori_m));
   std::map<std::pair<int, time::Epoch>, double> cmc;
   for (const auto& o : pre.observations) cmc[{o.arc, o.epoch}] = o.code_m - o.phase_m;
   std::map<int, std::pair<double, int>> mean;

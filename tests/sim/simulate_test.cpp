@@ -394,20 +394,6 @@ TEST(Simulate, EventsLeaveTheNoiseOfTheCleanRun) {
   EXPECT_GT(values, 10000u);
 }
 
-namespace {
-
-// The elevations of the preprocessing's noise model from the truth SP3 and the station's
-// truth position.
-obs::ElevationFunction truthElevations(const obs::PreciseEphemeris& eph, const Eigen::Vector3d& station) {
-  return obs::elevationsFrom(
-      [&eph](const time::Epoch& t, const std::vector<std::string>& sats, std::vector<std::optional<Eigen::Vector3d>>& r) {
-        eph.positions(t, sats, r);
-      },
-      station);
-}
-
-}  // namespace
-
 // The preprocessing's noise model (obs/preprocessing.hpp) on a clean simulated 30 s day, whose
 // noise is known: white, per carrier 3 mm (phase) and 0.3 m (code) over sin(e). Expected at
 // zenith: the GF prediction residual g_k - 2 g_(k-1) + g_(k-2) of g = L1 - L2 has sqrt(6 x 2)
@@ -437,7 +423,7 @@ TEST(Simulate, PreprocessingNoiseModelRecoversTheSimulatedNoise) {
     };
     const obs::PreprocessingResult without = obs::preprocess(data, po);
     falseWithout += count(without, "new arc mw") + count(without, "new arc gf");
-    const obs::PreprocessingResult with = obs::preprocess(data, po, {}, truthElevations(eph, st.position_m));
+    const obs::PreprocessingResult with = obs::preprocess(data, po, {}, obs::elevationsFrom(eph, st.position_m));
     EXPECT_EQ(count(with, "new arc mw") + count(with, "new arc gf"), 0u);
     for (const char sys : {'G', 'J'}) {
       SCOPED_TRACE(std::string(1, sys));
@@ -476,7 +462,7 @@ TEST_P(SimulatedEvents, PreprocessingFindsInjectedEvents) {
     obs::PreprocessingOptions po;
     po.interval_s = 0.0;  // every epoch
     const obs::PreprocessingResult pre =
-        GetParam() ? obs::preprocess(data, po, {}, truthElevations(eph, st.position_m)) : obs::preprocess(data, po);
+        GetParam() ? obs::preprocess(data, po, {}, obs::elevationsFrom(eph, st.position_m)) : obs::preprocess(data, po);
     std::set<std::pair<std::string, std::string>> arcStarts, kept;
     for (const auto& a : pre.arcs)
       if (a.startReason == "mw" || a.startReason == "gf") arcStarts.insert({a.sat, scales.iso(a.start, time::TimeScale::GPST, 1)});
