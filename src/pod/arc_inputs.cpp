@@ -175,4 +175,14 @@ io::RinexObsData mergeObservations(std::vector<io::RinexObsData> parts) {
   return out;
 }
 
+std::size_t clipToWindow(io::RinexObsData& data, const std::optional<time::Epoch>& from,
+                         const std::optional<time::Epoch>& to) {
+  const auto outside = [&](const time::Epoch& t) { return (from && t < *from) || (to && !(t < *to)); };
+  const std::size_t before = data.epochs.size();
+  std::erase_if(data.epochs, [&](const io::ObsEpoch& e) { return outside(e.epoch); });
+  std::erase_if(data.cycleSlipRecords, [&](const io::ObsEpoch& e) { return outside(e.epoch); });
+  std::erase_if(data.events, [&](const io::ObsEvent& e) { return e.hasEpoch && outside(e.epoch); });
+  return before - data.epochs.size();
+}
+
 }  // namespace michi::pod

@@ -18,6 +18,7 @@
 // day D, and said in the warnings.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,5 +58,12 @@ ArcSelection selectArcFiles(const std::vector<std::filesystem::path>& files,
 // (epochs not after the last one are dropped), their values mapped onto the first file's
 // observation types (types it does not have are dropped and counted in skippedCounts).
 io::RinexObsData mergeObservations(std::vector<io::RinexObsData> parts);
+
+// Drops the epochs, slip records and events outside [from, to) (unset: open), so that the
+// preprocessing sees only the processing window: an arc then starts and ends inside it (its
+// length is what the solution has), and a window's wide-lane mean never uses later data (the
+// PPP-AR time to first fix). Returns the number of epochs dropped.
+std::size_t clipToWindow(io::RinexObsData& data, const std::optional<time::Epoch>& from,
+                         const std::optional<time::Epoch>& to);
 
 }  // namespace michi::pod

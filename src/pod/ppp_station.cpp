@@ -346,7 +346,8 @@ PreparedStation readStation(const std::vector<std::filesystem::path>& files, con
     rep.say("reading " + f.filename().string());
     parts.push_back(io::readRinexObs(f, scales, ro));
   }
-  const io::RinexObsData data = mergeObservations(std::move(parts));
+  io::RinexObsData data = mergeObservations(std::move(parts));
+  clipToWindow(data, opt.from, opt.to);
   PreparedStation st;
   res.station = data.header.markerName;
   // Corrupt records are skipped by the lenient reader: say how many, and where the first is.
@@ -357,7 +358,8 @@ PreparedStation readStation(const std::vector<std::filesystem::path>& files, con
   st.header = data.header;
   st.name = data.header.markerName;
   res.receiverAntenna = data.header.antennaType;
-  if (data.epochs.empty()) throw Error(observations.string() + ": no observations");
+  if (data.epochs.empty())
+    throw Error(observations.string() + (opt.from || opt.to ? ": no observations in the processing window" : ": no observations"));
   // The a priori position first: the preprocessing's slip tests scale with the elevations.
   st.apriori = aprioriPosition(observations, data, tables, data.epochs.front().epoch, aprioriOverride, rep);
   obs::PreprocessingResult pre = preprocessObservations(

@@ -112,4 +112,24 @@ TEST(ArcInputs, MergedFilesKeepTheFirstFilesTypes) {
   EXPECT_GT(m.skippedCounts.at("types not in the first file of the station"), 0);
 }
 
+// The preprocessing sees only the processing window (pod::clipToWindow): the real ESBC 30 s file
+// (TIME OF FIRST / LAST OBS 00:00:00 / 23:59:30, INTERVAL 30: 2880 epochs, none missing) cut to 06:00-12:00 keeps
+// the 720 epochs of 6 h at 30 s, the first at 06:00:00 and the last at 11:59:30.
+TEST(ArcInputs, ClipToWindowKeepsOnlyTheProcessingWindow) {
+  MICHI_REQUIRE_DATA("obs/2020_177/ESBC00DNK_R_20201770000_01D_30S_MO.crx.gz");
+  const auto file = test::dataFile("obs/2020_177/ESBC00DNK_R_20201770000_01D_30S_MO.crx.gz");
+  io::RinexObsOptions ro;
+  ro.systems = {'G'};
+  io::RinexObsData d = io::readRinexObs(file, scales(), ro);
+  ASSERT_EQ(d.epochs.size(), 2880u);
+  const std::size_t dropped = pod::clipToWindow(d, at(177, 6.0), at(177, 12.0));
+  EXPECT_EQ(dropped, 2160u);
+  ASSERT_EQ(d.epochs.size(), 720u);
+  EXPECT_NEAR(d.epochs.front().epoch - at(177, 6.0), 0.0, 1e-6);
+  EXPECT_NEAR(d.epochs.back().epoch - at(177, 12.0), -30.0, 1e-6);
+  // Open ends keep everything on that side.
+  io::RinexObsData e = io::readRinexObs(file, scales(), ro);
+  EXPECT_EQ(pod::clipToWindow(e, std::nullopt, at(177, 1.0)), 2760u);
+}
+
 }  // namespace michi
