@@ -43,6 +43,7 @@ nlohmann::json ambiguityJson(const pod::PodAmbiguityReport& a) {
   j["station_systems_fixed"] = a.stationsFixed;
   j["seconds"] = a.seconds;
   j["narrow_lane_float_scatter_cycles"] = a.narrowLaneScatter_cycles;
+  j["narrow_lane_float_core_scatter_cycles"] = a.narrowLaneCoreScatter_cycles;
   j["rounds"] = a.rounds;
   if (a.truthArcs >= 0)
     j["truth"] = {{"arcs_found", a.truthArcs},

@@ -36,6 +36,9 @@ struct Arc {
   int arc = 0;
   std::string prn, start;  // start: ISO GPST of the arc's first epoch (file sampling)
   double mw = 0.0, mwSigma = 0.0, y = 0.0;
+  double duration_s = 0.0, ySigma = 0.0, yFraction = 0.0;  // formal sigma, bias-corrected fraction (cycles)
+  time::Epoch first;                                       // the arc's first epoch in the window
+  double scatter = 0.0;  // the empirical narrow-lane float scatter at the arc's time (cycles)
   long nw = 0;
   bool wideLane = false, narrowLane = false;
   long sd = 0;  // the fixed between-satellite narrow-lane integer (0 for the reference)
@@ -71,6 +74,8 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
       arc.group = groupOf.emplace(std::make_pair(s, sum.sat[0]), groupOf.size()).first->second;
       arc.mw = sum.mwMean_cycles;
       arc.mwSigma = sum.mwMeanSigma_cycles;
+      arc.duration_s = sum.last - sum.start;
+      arc.first = sum.start;
       net.arcs.push_back(arc);
     }
   }
@@ -110,7 +115,7 @@ AmbiguityConstraint differenceConstraint(const Arc& a, const Arc& r, const std::
 // their integers, with the reference among them; only the others are searched, so that a
 // later round adds to the fixes of the one before instead of searching them again.
 void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& members, Network& net,
-              const std::vector<double>& satBias, const AmbiguityCovariance& cov, double scatter,
+              const std::vector<double>& satBias, const AmbiguityCovariance& cov,
               const std::set<std::pair<std::size_t, int>>& fixedBefore, std::vector<AmbiguityConstraint>& out) {
   std::map<int, Eigen::Index> row;
   for (std::size_t i = 0; i < cov.arcs.size(); ++i) row[cov.arcs[i]] = static_cast<Eigen::Index>(i);
@@ -119,6 +124,7 @@ void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& member
     if (row.count(net.arcs[k].arc)) m.push_back(k);
   if (m.size() < 2) return;
   const auto var = [&](std::size_t k) { return cov.covariance(row[net.arcs[k].arc], row[net.arcs[k].arc]); };
+  for (std::size_t k : m) net.arcs[k].ySigma = std::sqrt(var(k)) / kLambdaNl;
   const auto before = [&](std::size_t k) { return fixedBefore.count({net.arcs[k].station, net.arcs[k].arc}) > 0; };
   const std::size_t ref = *std::min_element(m.begin(), m.end(), [&](auto a, auto b) {
     return before(a) != before(b) ? before(a) : var(a) < var(b);
@@ -159,13 +165,19 @@ void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& member
     }
   }
   // Calibration: the formal covariance scaled so that its median sigma of a difference is the
-  // network's empirical one (sqrt(2) x the scatter of the corrected floats), never below 1;
-  // the relative precision of the arcs is kept.
+  // network's empirical one at the arcs' time (sqrt(s_a^2 + s_ref^2), s the scatter of the
+  // corrected floats of that part of the arc, narrowLaneScatterByTime), never below the formal;
+  // the relative precision and the correlations of the arcs are kept.
   std::vector<double> sig(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) sig[static_cast<std::size_t>(i)] = std::sqrt(q(i, i));
   std::nth_element(sig.begin(), sig.begin() + n / 2, sig.end());
-  const double scale = std::sqrt(2.0) * scatter / std::max(sig[static_cast<std::size_t>(n / 2)], 1e-6);
-  if (scale > 1.0) q *= scale * scale;
+  const double sigMedian = std::max(sig[static_cast<std::size_t>(n / 2)], 1e-6);
+  Eigen::VectorXd scale(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double s = net.arcs[others[static_cast<std::size_t>(i)]].scatter;
+    scale(i) = std::max(1.0, std::sqrt(s * s + r.scatter * r.scatter) / sigMedian);
+  }
+  q = scale.asDiagonal() * q * scale.asDiagonal();
   const estim::PartialFix f = estim::partialFix(d, q, ar.ratio, ar.successRate);
   if (f.fixedIndices.empty()) return;
   net.arcs[ref].narrowLane = true;
@@ -176,6 +188,71 @@ void fixGroup(const AmbiguityOptions& ar, const std::vector<std::size_t>& member
     a.sd = std::lround(f.fixedValues(static_cast<Eigen::Index>(i)));
     out.push_back(differenceConstraint(a, r, satBias));
   }
+}
+
+// 1.4826 x the median of |v|: the robust sigma of fractions about integers.
+double robustScatter(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  for (double& x : v) x = std::abs(x);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return 1.4826 * v[v.size() / 2];
+}
+
+// The float narrow-lanes are not equally good: their error is mostly the orbits' (the station
+// covariance holds the satellites fixed), and the orbits are worst at the ends of a 30 h arc
+// and for some satellites. The 67-station day 2019-103 from 30 s files: 0.18 cycle for the arcs
+// of the first hour, 0.07-0.10 around the middle, 0.26-0.33 in the last two hours; J03 and J07
+// 0.23-0.24 against 0.08-0.19 for GPS satellites. One network-wide figure (0.13) makes the
+// middle look too poor to fix and the ends and the poor satellites too good (7 of the 8 wrong
+// fixes of the first round were QZSS). So an arc's scatter is s_t(bin) x s_sat / s (bins of 2 h
+// by the arc's midpoint; s_t, s_sat the robust scatter of the arcs of the bin and of the
+// satellite, each the network-wide s where it has fewer than 20 arcs).
+void narrowLaneScatterByTime(Network& net, const std::set<std::pair<std::size_t, int>>& fixedBefore,
+                             double overall) {
+  constexpr double kBin_s = 7200.0;
+  constexpr std::size_t kMinArcs = 20;
+  if (net.arcs.empty() || overall <= 0.0) return;
+  time::Epoch t0 = net.arcs.front().first;
+  for (const auto& a : net.arcs) t0 = std::min(t0, a.first);
+  const auto bin = [&](const Arc& a) { return static_cast<long>(std::floor(((a.first - t0) + 0.5 * a.duration_s) / kBin_s)); };
+  std::map<long, std::vector<double>> byBin;
+  std::map<std::size_t, std::vector<double>> bySat;
+  for (const auto& a : net.arcs)
+    if (a.wideLane && !fixedBefore.count({a.station, a.arc})) {
+      byBin[bin(a)].push_back(a.yFraction);
+      bySat[a.sat].push_back(a.yFraction);
+    }
+  const auto scatterOf = [&](const auto& groups) {
+    std::map<typename std::decay_t<decltype(groups)>::key_type, double> out;
+    for (const auto& [k, v] : groups) out[k] = v.size() >= kMinArcs ? robustScatter(v) : overall;
+    return out;
+  };
+  const auto sTime = scatterOf(byBin);
+  const auto sSat = scatterOf(bySat);
+  for (auto& a : net.arcs) {
+    const auto t = sTime.find(bin(a));
+    const auto q = sSat.find(a.sat);
+    a.scatter = (t == sTime.end() ? overall : t->second) * (q == sSat.end() ? 1.0 : q->second / overall);
+  }
+}
+
+// The robust scatter of the arcs whose midpoint is in the middle 24 h of the arcs' span (all
+// of them for a span of 24 h or less).
+double coreScatter(const Network& net, const std::set<std::pair<std::size_t, int>>& fixedBefore, double overall) {
+  if (net.arcs.empty()) return overall;
+  time::Epoch t0 = net.arcs.front().first, t1 = t0;
+  for (const auto& a : net.arcs) {
+    t0 = std::min(t0, a.first);
+    t1 = std::max(t1, a.first + a.duration_s);
+  }
+  const double margin = std::max(0.0, 0.5 * ((t1 - t0) - 86400.0));
+  std::vector<double> v;
+  for (const auto& a : net.arcs) {
+    const double mid = (a.first - t0) + 0.5 * a.duration_s;
+    if (a.wideLane && !fixedBefore.count({a.station, a.arc}) && mid >= margin && mid <= (t1 - t0) - margin)
+      v.push_back(a.yFraction);
+  }
+  return v.size() >= 20 ? robustScatter(v) : overall;
 }
 
 // Narrow-lane: biases, then per station and system LAMBDA with partial fixing (2 threads).
@@ -195,14 +272,16 @@ std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std
   // have: orbit and satellite clock errors. It calibrates that covariance (fixGroup).
   std::vector<double> f;
   std::size_t k = 0;
-  for (const auto& a : net.arcs) {
+  for (auto& a : net.arcs) {
     if (!a.wideLane) continue;
     const auto& [g, s, v, w] = x[k++];
-    if (!fixedBefore.count({a.station, a.arc})) f.push_back(std::abs(cycleFraction(v - b.receiver[g] + b.satellite[s])));
+    a.yFraction = cycleFraction(v - b.receiver[g] + b.satellite[s]);
+    if (!fixedBefore.count({a.station, a.arc})) f.push_back(a.yFraction);
   }
-  std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2), f.end());
-  const double scatter = f.empty() ? 0.0 : 1.4826 * f[f.size() / 2];
+  const double scatter = robustScatter(f);
   rep.narrowLaneScatter_cycles = scatter;
+  rep.narrowLaneCoreScatter_cycles = coreScatter(net, fixedBefore, scatter);
+  narrowLaneScatterByTime(net, fixedBefore, scatter);
   // Floats that scatter by more than pod.ar_nl_max_scatter_cycles (0.2, robust) are not fixed at
   // all: a uniform-looking fraction (0.29) means the float solution cannot tell the integers
   // (measured on a 10-station network, 0.24: 9 of 45 fixes wrong).
@@ -220,7 +299,7 @@ std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std
     std::map<std::size_t, std::vector<std::size_t>> groups;
     for (std::size_t k : byStation[s]) groups[net.arcs[k].group].push_back(k);
     for (const auto& [g, members] : groups)
-      fixGroup(opt.ambiguity, members, net, b.satellite, cov, scatter, fixedBefore, perStation[s]);
+      fixGroup(opt.ambiguity, members, net, b.satellite, cov, fixedBefore, perStation[s]);
   });
   std::vector<AmbiguityConstraint> out;
   for (auto& v : perStation) out.insert(out.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
@@ -351,10 +430,12 @@ AmbiguityFixing resolveAmbiguities(const PodOptions& opt, const std::vector<Netw
   rep.stationsFixed = groups.size();
   if (!opt.ambiguity.truth.empty()) checkTruth(opt.ambiguity.truth, stations, net, rep);
   if (const char* dump = std::getenv("MICHI_AR_DUMP")) {  // diagnostics: one line per arc
-    std::ofstream o(dump);
+    std::ofstream o(dump, std::ios::app);  // one block per round
+    o << fmt::format("# round, {} fixed before\n", previous ? previous->narrowLaneArcs.size() : 0);
     for (const auto& a : net.arcs)
-      o << fmt::format("{} {} {} {:.4f} {:.4f} {} {} {:.4f} {} {}\n", stations[a.station].name(), a.prn, a.start, a.mw,
-                       a.mwSigma, a.nw, a.wideLane, a.y, a.narrowLane, a.sd);
+      o << fmt::format("{} {} {} {:.4f} {:.4f} {} {} {:.4f} {} {} {:.0f} {:.4f} {} {:.4f} {:.4f}\n", stations[a.station].name(), a.prn,
+                       a.start, a.mw, a.mwSigma, a.nw, a.wideLane, a.y, a.narrowLane, a.sd, a.duration_s, a.ySigma,
+                       previous && previous->narrowLaneArcs.count({a.station, a.arc}) ? 1 : 0, a.yFraction, a.scatter);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

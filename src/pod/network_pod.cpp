@@ -421,9 +421,9 @@ bool solveFixed(const PodOptions& opt, NetworkOrbits& orbits, const force::Envir
 
 void sayFixing(const PodOptions& opt, int round, const PodAmbiguityReport& a, StepTimer& step) {
   step.say(fmt::format("  ambiguities (round {}): {} arcs >= {:.0f} min, wide-lane fixed {}, narrow-lane fixed {} ({} conditions, "
-                       "float scatter {:.3f} cycle){}",
+                       "float scatter {:.3f} cycle, {:.3f} in the middle 24 h){}",
                        round, a.arcs, opt.ambiguity.minArc_s / 60.0, a.wideLaneFixed, a.narrowLaneFixed, a.constraints,
-                       a.narrowLaneScatter_cycles,
+                       a.narrowLaneScatter_cycles, a.narrowLaneCoreScatter_cycles,
                        a.truthArcs >= 0 ? fmt::format(", wrong vs truth: wide-lane {}, narrow-lane {}",
                                                       a.wideLaneWrong, a.narrowLaneWrong) : ""));
 }
@@ -446,9 +446,11 @@ bool fixedIterations(const PodOptions& opt, NetworkOrbits& orbits, const force::
     normals.setAmbiguityConstraints(fx.constraints, opt.ambiguity.constraintSigma_m);
     // Later rounds build on this round's integers: only where the float solution was strong
     // enough (40 simulated stations at 10 min, scatter 0.155: wrong fixes 2 -> 24 -> 50 over
-    // 4 rounds; 50 stations at 5 min, 0.106-0.12: none in 4 rounds).
+    // 4 rounds; 50 stations at 5 min, 0.106-0.12: none in 4 rounds). Judged on the middle 24 h:
+    // the ends of a 30 h arc are weak in any network (67 stations from 30 s files, 2019-104:
+    // 0.140 in all, 0.11 in the middle).
     const bool later = round < opt.ambiguity.rounds &&
-                       !(round == 1 && fx.report.narrowLaneScatter_cycles > opt.ambiguity.laterRoundsMaxScatter_cycles);
+                       !(round == 1 && fx.report.narrowLaneCoreScatter_cycles > opt.ambiguity.laterRoundsMaxScatter_cycles);
     bool pending = false;
     current = solveFixed(opt, orbits, env, stations, normals, res, step,
                          round > 1 ? FixedScreening::none : later ? FixedScreening::deferred : FixedScreening::full,

@@ -142,6 +142,9 @@ struct PodAmbiguityReport {
   long wideLaneWrong = -1, narrowLaneWrong = -1, truthArcs = -1;
   std::map<std::string, double> wideLaneBias_cycles, narrowLaneBias_cycles;  // per satellite
   double narrowLaneScatter_cycles = 0.0;  // robust scatter of the corrected floats about integers
+  // The same of the arcs whose midpoint is in the middle 24 h of the arc (a 30 h arc's 3 h
+  // extensions left out: their orbits are the weakest, whatever the network).
+  double narrowLaneCoreScatter_cycles = 0.0;
   double seconds = 0.0;
   int rounds = 0;                         // resolution rounds whose fixing stands (pod.ar_rounds)
 };

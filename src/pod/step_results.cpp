@@ -136,7 +136,7 @@ json saveSolution(const NetworkOrbits& orbits, const std::vector<NetworkStation>
                     {"narrow_lane_fixed", a.narrowLaneFixed}, {"constraints", a.constraints},
                     {"stations_fixed", a.stationsFixed}, {"wrong", {a.wideLaneWrong, a.narrowLaneWrong, a.truthArcs}},
                     {"wide_lane_bias", a.wideLaneBias_cycles}, {"narrow_lane_bias", a.narrowLaneBias_cycles},
-                    {"scatter", a.narrowLaneScatter_cycles}, {"seconds", a.seconds}, {"rounds", a.rounds}};
+                    {"scatter", a.narrowLaneScatter_cycles}, {"core_scatter", a.narrowLaneCoreScatter_cycles}, {"seconds", a.seconds}, {"rounds", a.rounds}};
   return {{"satellites", sats}, {"stations", sta}, {"iterations", its}, {"sigma0", res.sigma0}, {"eop", eop},
           {"ambiguities", amb},
           {"observations", res.observations}, {"parameters", res.parameters},
@@ -240,6 +240,7 @@ bool restoreSolution(const json& saved, NetworkOrbits& orbits, std::vector<Netwo
     r.wideLaneBias_cycles = j.at("wide_lane_bias").get<std::map<std::string, double>>();
     r.narrowLaneBias_cycles = j.at("narrow_lane_bias").get<std::map<std::string, double>>();
     r.narrowLaneScatter_cycles = j.at("scatter").get<double>();
+    r.narrowLaneCoreScatter_cycles = j.value("core_scatter", r.narrowLaneScatter_cycles);
     r.seconds = j.at("seconds").get<double>();
     r.rounds = j.at("rounds").get<int>();
   }
