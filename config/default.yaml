@@ -251,8 +251,14 @@ pod:
   # (50 simulated stations, 5 min: narrow-lane fixed 935 / 1553 / 1976 / 2030 of 2701 arcs in
   # rounds 1-4, none wrong; GPS orbits 3.31 -> 1.89 cm.)
   ar_rounds: 4
+  # The scatter that calibrates the station covariances of the narrow-lane search: network
+  # (one figure, the robust scatter of all searched floats) or time_satellite (per arc: the
+  # scatter of the arcs whose midpoint is in the same 2 h, times its satellite's over the
+  # network's; the ends of a 30 h arc and a poor satellite scatter 2-3 x more than the middle).
+  ar_scatter_calibration: network
   # Rounds after the first only where the first round's float scatter (as for
-  # ar_nl_max_scatter_cycles) is at most this: they build on its integers (40 simulated stations
+  # ar_nl_max_scatter_cycles) of the arcs whose midpoint is in the middle 24 h of the arc (all
+  # of them for a 24 h arc) is at most this: they build on its integers (40 simulated stations
   # at 10 min, scatter 0.155: wrong fixes 2 -> 24 -> 50 in 4 rounds; 50 stations at 5 min,
   # 0.106-0.12, and 133 stations at 30 s, 0.097: none or 0.3 %).
   ar_rounds_max_scatter_cycles: 0.13

@@ -64,7 +64,12 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
       const auto it = p.arcs.find(a);
       if (it == p.arcs.end() || !p.state.ambiguity_m.count(a)) continue;
       const obs::ArcSummary& sum = it->second;
-      if (sum.last - sum.start < opt.ambiguity.minArc_s || sum.mwCount < 2) continue;
+      // The length in the processing window: the preprocessing's arcs may reach beyond it
+      // (their wide-lane mean is the better for it, their float narrow-lane is not).
+      const time::Epoch first = opt.station.from ? std::max(sum.start, *opt.station.from) : sum.start;
+      const time::Epoch last = opt.station.to ? std::min(sum.last, *opt.station.to) : sum.last;
+      const double inWindow_s = last - first;
+      if (inWindow_s < opt.ambiguity.minArc_s || sum.mwCount < 2) continue;
       Arc arc;
       arc.station = s;
       arc.arc = a;
@@ -74,8 +79,8 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
       arc.group = groupOf.emplace(std::make_pair(s, sum.sat[0]), groupOf.size()).first->second;
       arc.mw = sum.mwMean_cycles;
       arc.mwSigma = sum.mwMeanSigma_cycles;
-      arc.duration_s = sum.last - sum.start;
-      arc.first = sum.start;
+      arc.duration_s = inWindow_s;
+      arc.first = first;
       net.arcs.push_back(arc);
     }
   }
@@ -281,7 +286,10 @@ std::vector<AmbiguityConstraint> fixNarrowLanes(const PodOptions& opt, const std
   const double scatter = robustScatter(f);
   rep.narrowLaneScatter_cycles = scatter;
   rep.narrowLaneCoreScatter_cycles = coreScatter(net, fixedBefore, scatter);
-  narrowLaneScatterByTime(net, fixedBefore, scatter);
+  if (opt.ambiguity.scatterCalibration == "time_satellite")
+    narrowLaneScatterByTime(net, fixedBefore, scatter);
+  else
+    for (auto& a : net.arcs) a.scatter = scatter;
   // Floats that scatter by more than pod.ar_nl_max_scatter_cycles (0.2, robust) are not fixed at
   // all: a uniform-looking fraction (0.29) means the float solution cannot tell the integers
   // (measured on a 10-station network, 0.24: 9 of 45 fixes wrong).

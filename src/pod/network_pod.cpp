@@ -645,6 +645,7 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.ambiguity.nlMaxScatter_cycles = p.getDouble("ar_nl_max_scatter_cycles");
   o.ambiguity.rounds = static_cast<int>(p.getInt("ar_rounds"));
   o.ambiguity.laterRoundsMaxScatter_cycles = p.getDouble("ar_rounds_max_scatter_cycles");
+  o.ambiguity.scatterCalibration = p.getChoice("ar_scatter_calibration", {"network", "time_satellite"});
   if (o.ambiguity.rounds < 1) throw Error("pod.ar_rounds must be at least 1");
   o.ambiguity.constraintSigma_m = p.getDouble("ar_constraint_sigma_m");
   o.ambiguity.truth = p.getString("ar_truth");
@@ -675,6 +676,7 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   PodOptions o = opt;
   o.station.from = arc.start;
   o.station.to = arc.end;
+  o.station.preprocessWindowOnly = false;
   orbit::PropagationOptions prop;
   prop.rtol = config.section("fit").getDouble("rtol");
   NetworkOrbits orbits(grid, env, prop);

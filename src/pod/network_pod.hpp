@@ -46,6 +46,9 @@ struct AmbiguityOptions {
   double nlMaxScatter_cycles = 0.2;  // no narrow-lane fixed when the corrected floats scatter more
   int rounds = 2;                    // resolution rounds, each on the fixed solution before
   double laterRoundsMaxScatter_cycles = 0.13;  // later rounds only below this float scatter
+  // The empirical scatter that calibrates the search's covariance: one "network" figure, or
+  // per arc from its time and satellite ("time_satellite", ambiguity_resolution.cpp).
+  std::string scatterCalibration = "network";
   double constraintSigma_m = 1.0e-4; // the integers as constraints in the normal equations
   std::string truth;                 // michi simulate's truth/ambiguities.json: wrong fixes
 };

@@ -77,6 +77,13 @@ struct PppOptions {
   int maxScreeningRounds = 20;
   std::string systems = "GJ";       // systems used
   std::optional<time::Epoch> from, to;  // processing window (GPST)
+  // The preprocessing sees only the window (pod/arc_inputs.hpp clipToWindow): a PPP's window is
+  // its data (a time-to-first-fix window never uses later data). The network POD preprocesses
+  // its files whole (false): an arc crossing the ends of its 30 h window is continuous in the
+  // files, and its wide-lane mean is the better for the epochs outside (67 stations at 5 min,
+  // 2019-098: 3945 wide-lanes fixed against 3712 clipped); its length for the ambiguity
+  // resolution is counted inside the window.
+  bool preprocessWindowOnly = true;
   // Preprocessing (obs/preprocessing.hpp) thresholds that matter for PPP.
   double maxGap_s = 600.0;
   int minArcEpochs = 5;

@@ -347,7 +347,7 @@ PreparedStation readStation(const std::vector<std::filesystem::path>& files, con
     parts.push_back(io::readRinexObs(f, scales, ro));
   }
   io::RinexObsData data = mergeObservations(std::move(parts));
-  clipToWindow(data, opt.from, opt.to);
+  if (opt.preprocessWindowOnly) clipToWindow(data, opt.from, opt.to);
   PreparedStation st;
   res.station = data.header.markerName;
   // Corrupt records are skipped by the lenient reader: say how many, and where the first is.
