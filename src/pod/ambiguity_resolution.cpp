@@ -34,7 +34,7 @@ using obs::cycleFraction;
 struct Arc {
   std::size_t station = 0, group = 0, sat = 0;  // group: station + system
   int arc = 0;
-  std::string prn, start;  // start: ISO GPST of the arc's first epoch (file sampling)
+  std::string prn, start;  // start: ISO GPST where the arc's wind-up starts (the truth's)
   double mw = 0.0, mwSigma = 0.0, y = 0.0;
   double duration_s = 0.0, ySigma = 0.0, yFraction = 0.0;  // formal sigma, bias-corrected fraction (cycles)
   time::Epoch first;                                       // the arc's first epoch in the window
@@ -57,9 +57,18 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
   std::map<std::pair<std::size_t, char>, std::size_t> groupOf;
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const PreparedStation& p = *stations[s].prepared;
+    // The arcs in the solution, and the first epoch of each whose wind-up the model advanced
+    // (every candidate with orbit and clock, below the elevation mask too: pod/ppp_model.cpp):
+    // the arc's wind-up starts there from the principal value, so the simulation truth valid at
+    // that epoch is the one to compare with (checkTruth), not the one at the arc's start in the
+    // file (the wind-up turns of the hours before the window).
     std::set<int> used;
-    for (const auto& c : p.cand)
+    std::map<int, time::Epoch> windupStart;
+    for (const auto& c : p.cand) {
+      if (c.modelled || (c.skip != "no orbit at epoch" && c.skip != "no clock at epoch"))
+        windupStart.emplace(c.arc, p.epochs[c.epoch].t);  // candidates are in epoch order
       if (c.modelled && c.phaseUsed) used.insert(c.arc);
+    }
     for (int a : used) {
       const auto it = p.arcs.find(a);
       if (it == p.arcs.end() || !p.state.ambiguity_m.count(a)) continue;
@@ -74,7 +83,7 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
       arc.station = s;
       arc.arc = a;
       arc.prn = sum.sat;
-      arc.start = scales.iso(sum.start, time::TimeScale::GPST, 1);
+      arc.start = scales.iso(windupStart.at(a), time::TimeScale::GPST, 1);
       arc.sat = satOf.emplace(sum.sat, satOf.size()).first->second;
       arc.group = groupOf.emplace(std::make_pair(s, sum.sat[0]), groupOf.size()).first->second;
       arc.mw = sum.mwMean_cycles;
