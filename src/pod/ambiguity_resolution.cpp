@@ -57,16 +57,14 @@ Network collectArcs(const PodOptions& opt, const std::vector<NetworkStation>& st
   std::map<std::pair<std::size_t, char>, std::size_t> groupOf;
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const PreparedStation& p = *stations[s].prepared;
-    // The arcs in the solution, and the first epoch of each whose wind-up the model advanced
-    // (every candidate with orbit and clock, below the elevation mask too: pod/ppp_model.cpp):
+    // The arcs in the solution, and the first epoch of each whose wind-up the model advanced:
     // the arc's wind-up starts there from the principal value, so the simulation truth valid at
     // that epoch is the one to compare with (checkTruth), not the one at the arc's start in the
     // file (the wind-up turns of the hours before the window).
     std::set<int> used;
     std::map<int, time::Epoch> windupStart;
     for (const auto& c : p.cand) {
-      if (c.modelled || (c.skip != "no orbit at epoch" && c.skip != "no clock at epoch"))
-        windupStart.emplace(c.arc, p.epochs[c.epoch].t);  // candidates are in epoch order
+      if (c.windupAdvanced) windupStart.emplace(c.arc, p.epochs[c.epoch].t);  // in epoch order
       if (c.modelled && c.phaseUsed) used.insert(c.arc);
     }
     for (int a : used) {

@@ -87,6 +87,7 @@ void addAntennaCorrections(const ModelContext& ctx, const Satellite& s,
 void modelCandidate(const ModelContext& ctx, const EpochGeometry& g, const Receiver& rv,
                     const Reception& rc, int pass, Satellite& s, Candidate& c) {
   c.modelled = false;
+  c.windupAdvanced = false;
   bool ok = true;
   const auto satG = [&](const time::Epoch& t) {
     Eigen::Vector3d r;
@@ -146,6 +147,7 @@ void modelCandidate(const ModelContext& ctx, const EpochGeometry& g, const Recei
     s.windup = w;
     s.windupStarted = true;
     s.windupArc = c.arc;
+    c.windupAdvanced = true;
   }
   c.phaseModel = c.codeModel + ctx.lambdaNl * s.windup;
   const double sinE = std::sin(ae.elevation_rad);

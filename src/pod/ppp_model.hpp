@@ -104,6 +104,8 @@ struct Candidate {
   double pCode = 0.0, pPhase = 0.0;            // weights
   double lCode = 0.0, lPhase = 0.0;            // O - C with the current estimates
   bool modelled = false;
+  bool windupAdvanced = false;  // the model advanced its arc's wind-up here (orbit and clock at
+                                // the epoch; below the elevation mask too): where it starts
   std::string skip;  // why not modelled: "elevation mask", "no orbit at epoch", "no clock at epoch"
   bool codeUsed = true, phaseUsed = true;
   std::string codeFlag, phaseFlag;
