@@ -204,6 +204,12 @@ pod:
   # or fit (the values fitted to the a priori orbit: only for a precise a priori such as the
   # previous day's product; a broadcast or perturbed a priori distorts them).
   force_apriori: model
+  # A long arc (docs/pod.md): the dynamics start long_arc_h hours (0: none, at most 36) before
+  # the arc, where the a priori SP3's positions (a previous day's product) are observations of
+  # the orbit with sigma long_arc_sigma_m per coordinate (m), as CODE's multi-day arcs carry the
+  # days before.
+  long_arc_h: 0.0
+  long_arc_sigma_m: 0.02
   # Estimate corrections to the a priori pole, pole rates and LOD (paper Table 5 "EOPs";
   # UT1-UTC and the nutation stay a priori: the orbits take them up). Products: the SP3 in the
   # ITRF of the estimated EOP and the IGS ERP file.

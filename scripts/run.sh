@@ -65,10 +65,11 @@ echo "         out/ppp_esbc_2020-177.json, out/compare_grg_cod_2020-177.json, ou
 echo "         out/slr_lageos2_2016-044.json; fitted orbits: out/fit_2019-097.sp3"
 echo
 echo "-- the network POD of the real 2016-02-13 network (20 IGS stations, GPS, 24 h at 5 min; a priori:"
-echo "   ESA's product of 2016-02-12 fitted and propagated), compared with ESA's final orbits of the day:"
+echo "   ESA's product of 2016-02-12 fitted and propagated, and on a 48 h long arc its positions observing the"
+echo "   orbit over 2016-02-12), compared with ESA's final orbits of the day:"
 esa="$data/sp3/esa_2016_043-044"
 $michi "${data_args[@]}" pod --day 2016-044 --obs "$data/obs/2016_044_fullday" "$data/obs/2016_044_orekit" \
-  --apriori "$esa/esa18835.sp3" --systems G --reference-sp3 "$esa/esa18836.sp3" --out out/pod_2016-044 2> out/pod_2016-044.log
+  --apriori "$esa/esa18835.sp3" --long-arc 24 --systems G --reference-sp3 "$esa/esa18836.sp3" --out out/pod_2016-044 2> out/pod_2016-044.log
 echo "POD: out/pod_2016-044/pod.json, products out/pod_2016-044/products/, log out/pod_2016-044.log"
 echo
 echo "-- the day page of the POD (michi report: one self-contained HTML page, no network needed),"

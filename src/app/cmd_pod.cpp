@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -25,7 +26,7 @@ struct PodArgs {
   std::vector<std::string> obs, apriori, aprioriFallback, atx;
   std::string stations, blq;
   std::vector<std::string> refSp3, refClk, previous;
-  double interval = 0, mask = -1, arc = 0;
+  double interval = 0, mask = -1, arc = 0, longArc = -1;
   std::string systems, ambiguities, ambiguityTruth;
 };
 
@@ -113,6 +114,8 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   j["code_rms_m"] = r.codeRms_m;
   j["peak_rss_mb"] = r.peakRss_MB;
   j["arc_h"] = r.arc_h;
+  j["long_arc_h"] = r.longArc_h;
+  if (r.longArc_h > 0) j["long_arc_sigma_m"] = r.longArcSigma_m;
   j["products"] = {{"orbits", r.sp3File.string()}, {"clocks", r.clockFile.string()},
                    {"stations", r.sinexFile.string()}, {"eop", r.erpFile.string()}};
   if (!r.biasFile.empty()) j["products"]["biases"] = r.biasFile.string();
@@ -191,6 +194,10 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
     e["apriori_fit_rms_m"] = s.aprioriFitRms_m;
     e["x0_correction_m"] = s.x0Correction_m;
     e["x0_sigma_m"] = s.x0Sigma_m;
+    if (s.longArcSamples) {
+      e["long_arc_samples"] = s.longArcSamples;
+      e["long_arc_rms_m"] = s.longArcRms_m;
+    }
     e["force_parameters"] = s.forceParameters;
     j["satellites"].push_back(e);
   }
@@ -208,6 +215,19 @@ void printSummary(const pod::PodResult& r) {
   if (r.arc_h != 24.0)
     std::cout << fmt::format("arc of {:.1f} h (products of the day: 24 h; the whole arc: {})\n", r.arc_h,
                              r.arcSp3File.string());
+  if (r.longArc_h > 0) {
+    std::vector<double> rms;
+    std::size_t n = 0;
+    for (const auto& s : r.satellites)
+      if (s.used && s.longArcSamples) {
+        rms.push_back(s.longArcRms_m);
+        n += s.longArcSamples;
+      }
+    std::sort(rms.begin(), rms.end());
+    std::cout << fmt::format("long arc: {:.1f} h before the arc, {} a priori positions as observations (sigma {:.1f} cm), "
+                             "the orbit against them: median 3D RMS {:.2f} cm\n",
+                             r.longArc_h, n, 100 * r.longArcSigma_m, rms.empty() ? 0.0 : 100 * rms[rms.size() / 2]);
+  }
   Table steps({"step", "s"});
   for (const auto& s : r.steps) steps.add({s.name, fmt::format("{:.1f}", s.seconds) + (s.cached ? " (cached)" : "")});
   steps.print(std::cout);
@@ -358,6 +378,8 @@ void addPodCommand(CLI::App& app, Context& ctx) {
   cmd->add_option("--blq", a->blq, "Ocean loading BLQ (default: pod.ocean_loading)");
   cmd->add_option("--sats", a->sats, "Satellites, e.g. G01,G02 (default: every satellite of pod.systems)");
   cmd->add_option("--arc", a->arc, "Arc length in hours: 24, or 30 = 3+24+3 h from the neighbour days' RINEX in --obs (default: pod.arc_h); products stay 24 h, the whole arc goes to OUT/products/arc/");
+  cmd->add_option("--long-arc", a->longArc, "Hours before the arc (0-36) over which the dynamics continue back with the a priori SP3's positions (a previous day's product) as observations of the orbit, sigma pod.long_arc_sigma_m (default: pod.long_arc_h; 0: none)")
+      ->check(CLI::Range(0.0, 36.0));
   cmd->add_option("--interval", a->interval, "Processing interval in s (default: pod.interval_s)");
   cmd->add_option("--elevation-mask", a->mask, "Elevation mask in degrees (default: pod.elevation_mask_deg)");
   cmd->add_option("--systems", a->systems, "Systems, e.g. G or GJ (default: pod.systems)");
@@ -373,6 +395,7 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     pod::PodOptions opt = pod::PodOptions::fromConfig(ctx.config());
     if (a->interval > 0) opt.station.interval_s = a->interval;
     if (a->arc > 0) opt.arc_h = a->arc;
+    if (a->longArc >= 0) opt.longArc_h = a->longArc;
     if (a->mask >= 0) opt.station.elevationMask_deg = a->mask;
     if (!a->systems.empty()) opt.station.systems = a->systems;
     if (!a->ambiguities.empty()) opt.ambiguity.mode = a->ambiguities;

@@ -297,7 +297,7 @@ class StationBiases final : public Parametrization {
 // the partials from the variational equations (Phi, S of orbit/trajectory).
 class Orbits final : public Parametrization {
  public:
-  Orbits(std::vector<NetworkStation>& s, NetworkOrbits& o) : st_(s), orbits_(o) {}
+  Orbits(const PodOptions& opt, std::vector<NetworkStation>& s, NetworkOrbits& o) : opt_(opt), st_(s), orbits_(o) {}
   const char* name() const override { return "orbits"; }
   void registerParameters(estim::ParameterSet& ps) override {
     std::set<std::string> seen;
@@ -332,6 +332,7 @@ class Orbits final : public Parametrization {
         ne.constrain(static_cast<std::size_t>(i0 + 6 + static_cast<int>(j)), s.forceApriori[j] - now,
                      1.0 / (s.forceSigma[j] * s.forceSigma[j]));
       }
+      addLongArcSamples(ne, s, i0);
     }
   }
   double update(const Eigen::VectorXd& dx) override {
@@ -357,6 +358,28 @@ class Orbits final : public Parametrization {
   }
 
  private:
+  // A long arc: the a priori positions before the day as observations of the orbit, x(t) =
+  // sample, through the variational partials (sigma pod.long_arc_sigma_m per coordinate).
+  void addLongArcSamples(estim::SparseNormalEquations& ne, const NetworkSatellite& s, int i0) const {
+    const double p = 1.0 / (opt_.longArcSigma_m * opt_.longArcSigma_m);
+    std::vector<int> gi;
+    std::vector<double> gv;
+    for (const OrbitSample& o : s.longArcSamples) {
+      const Eigen::MatrixXd P = orbits_.positionPartials(s.prn, o.epoch);
+      const Eigen::Vector3d d = o.position - s.trajectory.at(o.epoch, false).position;
+      for (int a = 0; a < 3; ++a) {
+        gi.clear();
+        gv.clear();
+        for (Eigen::Index j = 0; j < P.cols(); ++j) {
+          gi.push_back(i0 + static_cast<int>(j));
+          gv.push_back(P(a, j));
+        }
+        ne.add(gi, gv, d(a), p);
+      }
+    }
+  }
+
+  const PodOptions& opt_;
   std::vector<NetworkStation>& st_;
   NetworkOrbits& orbits_;
   std::map<std::string, int> idx_;
@@ -390,7 +413,7 @@ NetworkNormals::NetworkNormals(const PodOptions& options, std::vector<NetworkSta
   families_.push_back(std::make_unique<StationCoordinates>(options_, stations_));
   families_.push_back(std::make_unique<Troposphere>(options_, stations_));
   families_.push_back(std::make_unique<StationBiases>(stations_));
-  families_.push_back(std::make_unique<Orbits>(stations_, orbits_));
+  families_.push_back(std::make_unique<Orbits>(options_, stations_, orbits_));
   eop_.reference = orbits_.grid().at(orbits_.grid().count / 2);
   if (options_.estimateEop) families_.push_back(makeEarthOrientation(stations_, eop_));
 }

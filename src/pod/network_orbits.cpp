@@ -98,9 +98,12 @@ void NetworkOrbits::addSatellite(const std::string& prn, SatelliteDynamics aprio
                                  const std::vector<ParameterSigma>& sigmas, bool constrainToFit) {
   NetworkSatellite s;
   s.prn = prn;
-  s.aprioriFit = fitOrbit(prn, samples, aprioriDynamics, env_, arcStart() - kMargin_s,
+  s.aprioriFit = fitOrbit(prn, samples, aprioriDynamics, env_, dynamicsStart() - kMargin_s,
                           arcEnd() + kMargin_s, fit);
   if (!s.aprioriFit.fitted) s.skip = "a priori orbit: " + s.aprioriFit.skipReason;
+  if (longArc_s_ > 0.0)
+    for (const OrbitSample& o : samples)
+      if (!(o.epoch < dynamicsStart()) && o.epoch < longArcUntil_) s.longArcSamples.push_back(o);
   if (s.skip.empty() && !aprioriClocks(clocks, grid_, s.clock_m, s.clockRate))
     s.skip = "no a priori clock";
   if (s.skip.empty()) {
@@ -149,7 +152,7 @@ void NetworkOrbits::propagate(int threads) {
     try {
       orbit::Propagator prop(s.dynamics.forces, env_, propagation_);
       prop.setAttitude(attitudeFunction(s.dynamics));
-      s.trajectory = prop.propagate(s.x0, arcStart() - kMargin_s, arcEnd() + kMargin_s);
+      s.trajectory = prop.propagate(s.x0, dynamicsStart() - kMargin_s, arcEnd() + kMargin_s);
     } catch (const Error& e) {
       s.skip = fmt::format("propagation failed: {}", e.what());
     }

@@ -57,6 +57,9 @@ struct NetworkSatellite {
   std::vector<bool> clockEstimated;  // per grid epoch, after a solution
   double clockRate = 0.0;         // a priori rate (s/s), for the emission-time offset
   OrbitFitResult aprioriFit;      // the fit that made the a priori
+  // The a priori positions before the day on a long arc (NetworkOrbits::setLongArc), GCRS:
+  // pseudo-observations of the orbit.
+  std::vector<OrbitSample> longArcSamples;
   // Formal sigmas of x0 (position m, velocity m/s, GCRS) of the last solution with sigmas.
   Eigen::Matrix<double, 6, 1> x0Sigma = Eigen::Matrix<double, 6, 1>::Constant(std::nan(""));
   std::string skip;               // why not used ("" = used)
@@ -78,6 +81,18 @@ class NetworkOrbits final : public detail::SatelliteSource {
                     const std::vector<OrbitSample>& samples, const ClockSamples& clocks,
                     SatelliteDynamics arcDynamics, const OrbitFitOptions& fit,
                     const std::vector<ParameterSigma>& sigmas, bool constrainToFit = false);
+
+  // A long arc: the dynamics (propagation, force-model span) start `before_s` ahead of the arc,
+  // and addSatellite keeps the a priori samples from there until `samplesUntil` (the day's
+  // start: a previous day's product) as the satellite's longArcSamples.
+  void setLongArc(double before_s, const time::Epoch& samplesUntil) {
+    longArc_s_ = before_s;
+    longArcUntil_ = samplesUntil;
+  }
+  // Where the force model's span and the propagation start (the arc start without a long arc).
+  time::Epoch dynamicsStart() const { return arcStart() - longArc_s_; }
+  double longArcBefore_s() const { return longArc_s_; }
+  const time::Epoch& longArcUntil() const { return longArcUntil_; }
 
   // Integrates every used satellite from its current x0 and parameters over the arc (2
   // threads); a failed propagation sets skip.
@@ -111,6 +126,8 @@ class NetworkOrbits final : public detail::SatelliteSource {
   const force::EnvironmentProvider& env_;
   orbit::PropagationOptions propagation_;
   std::map<std::string, NetworkSatellite> sats_;
+  double longArc_s_ = 0.0;
+  time::Epoch longArcUntil_;
 };
 
 }  // namespace michi::pod

@@ -222,8 +222,9 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
       // the first and last extend beyond them): those of the fit over its samples, those of
       // the estimation over the arc (a span with margins would add a 20-minute piece).
       SatelliteDynamics ad = factory.make(prn, smp.front().epoch, smp.back().epoch, srp);
-      SatelliteDynamics bd = factory.make(prn, orbits.arcStart(), orbits.arcEnd(), srp);
+      SatelliteDynamics bd = factory.make(prn, orbits.dynamicsStart(), orbits.arcEnd(), srp);
       NetworkOrbits one(orbits.grid(), env, fit.propagation);
+      one.setLongArc(orbits.longArcBefore_s(), orbits.longArcUntil());
       one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas,
                        opt.forceApriori == "fit");
       std::lock_guard<std::mutex> lock(m);
@@ -593,6 +594,10 @@ void statistics(const PodOptions& opt, const NetworkOrbits& orbits,
       if (!s.aprioriFit.trajectory.segments().empty())
         r.x0Sigma_m = s.x0Sigma.head<3>().norm();
       r.x0Correction_m = (s.x0.position - s.aprioriFit.trajectory.at(s.x0.epoch, false).position).norm();
+      double la2 = 0.0;
+      for (const OrbitSample& o : s.longArcSamples) la2 += (o.position - s.trajectory.at(o.epoch, false).position).squaredNorm();
+      r.longArcSamples = s.longArcSamples.size();
+      r.longArcRms_m = r.longArcSamples ? std::sqrt(la2 / static_cast<double>(r.longArcSamples)) : 0.0;
       for (std::size_t j = 0; j < s.estimated.size(); ++j) {
         const auto& fp = s.dynamics.forces.parameter(static_cast<Eigen::Index>(s.estimated[j]));
         r.forceParameters[fp.name] = fp.value;
@@ -624,6 +629,11 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.srpQzss = p.getString("srp_qzss");
   o.parameterSigmas = p.getStrings("parameter_sigmas");
   o.forceApriori = p.getChoice("force_apriori", {"model", "fit"});
+  o.longArc_h = p.getDouble("long_arc_h");
+  o.longArcSigma_m = p.getDouble("long_arc_sigma_m");
+  if (o.longArc_h < 0 || o.longArc_h > 36 || !(o.longArcSigma_m > 0))
+    throw Error(fmt::format("pod.long_arc_h {} / pod.long_arc_sigma_m {}: expected 0 <= hours <= 36 and sigma > 0",
+                            o.longArc_h, o.longArcSigma_m));
   o.estimateEop = p.getBool("estimate_eop");
   o.datum = p.getChoice("datum", {"nnr", "nnt+nnr", "fiducial"});
   o.datumSigma_m = p.getDouble("datum_sigma_m");
@@ -673,6 +683,8 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   res.start = grid.t0;
   res.end = grid.at(grid.count - 1);
   res.arc_h = arc.hours();
+  res.longArc_h = opt.longArc_h;
+  res.longArcSigma_m = opt.longArcSigma_m;
   PodOptions o = opt;
   o.station.from = arc.start;
   o.station.to = arc.end;
@@ -680,6 +692,7 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   orbit::PropagationOptions prop;
   prop.rtol = config.section("fit").getDouble("rtol");
   NetworkOrbits orbits(grid, env, prop);
+  orbits.setLongArc(o.longArc_h * 3600.0, dayStart);
   Tables tables;
   std::vector<std::vector<std::filesystem::path>> files;
   {

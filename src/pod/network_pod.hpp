@@ -60,6 +60,11 @@ struct PodOptions {
   std::string srpGps = "ecom2", srpQzss = "ecom2";
   std::vector<std::string> parameterSigmas;  // "PATTERN=SIGMA" (pod/parameter_selection.hpp)
   std::string forceApriori = "model";  // constraints pull to: "model" values or the a priori "fit"
+  // A long arc (pod.long_arc_h, pod.long_arc_sigma_m): the dynamics start this long before
+  // the arc, where the a priori positions (a previous day's product) are pseudo-observations
+  // with this sigma per coordinate; 0 h: none.
+  double longArc_h = 0.0;
+  double longArcSigma_m = 0.02;
   bool estimateEop = true;        // pole, pole rates, LOD (pod/network_eop.hpp)
   std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
   double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
@@ -111,6 +116,8 @@ struct PodSatelliteResult {
   double aprioriFitRms_m = 0.0;      // fit of the a priori orbit to its source
   double x0Correction_m = 0.0;       // |estimated - a priori| initial position
   double x0Sigma_m = 0.0;            // formal 3D sigma of the initial position (sigma0 scaled)
+  std::size_t longArcSamples = 0;    // a priori positions before the day on the long arc
+  double longArcRms_m = 0.0;         // 3D RMS of the orbit against them
   std::map<std::string, double> forceParameters;  // estimated values
 };
 
@@ -156,6 +163,7 @@ struct PodResult {
   std::string day;
   time::Epoch start, end;            // the arc's first and last epoch
   double arc_h = 24.0;               // the arc the observation files covered (pod/arc_inputs.hpp)
+  double longArc_h = 0.0, longArcSigma_m = 0.0;  // the long arc before it (PodOptions)
   std::vector<PodStep> steps;
   std::vector<PodIteration> iterations;
   std::vector<PodStationResult> stations;

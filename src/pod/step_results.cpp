@@ -34,7 +34,7 @@ StepKey aprioriKey(const PodInputs& in, const PodOptions& opt) {
   k.binary().add("day", in.day).add("arc_h", opt.arc_h).add("interval_s", opt.station.interval_s);
   k.add("systems", opt.station.systems).add("srp", opt.srpGps + "/" + opt.srpQzss);
   for (const auto& s : opt.parameterSigmas) k.add("sigma", s);
-  k.add("force_apriori", opt.forceApriori);
+  k.add("force_apriori", opt.forceApriori).add("long_arc_h", opt.longArc_h);
   for (const auto& s : in.satellites) k.add("sat", s);
   k.files(in.apriori).files(in.aprioriFallback).configSection("dynamics", in.configFile).configSection("fit", in.configFile);
   k.configSection("data", in.configFile);  // EOP, ephemerides, tables
@@ -58,6 +58,10 @@ json saveAprioriOrbits(const NetworkOrbits& orbits, const std::vector<std::strin
                  {"mass_kg", s.x0.mass_kg}, {"parameters", params}, {"estimated", s.estimated},
                  {"force_apriori", s.forceApriori}, {"force_sigma", s.forceSigma}, {"clock_m", s.clock_m},
                  {"clock_rate", s.clockRate}, {"fit_rms_m", s.aprioriFit.rms3d_m}};
+    json la = json::array();  // [seconds from the arc start, x, y, z]
+    for (const OrbitSample& o : s.longArcSamples)
+      la.push_back({o.epoch - orbits.arcStart(), o.position.x(), o.position.y(), o.position.z()});
+    sats[prn]["long_arc_samples"] = la;
   }
   return {{"satellites", sats}, {"warnings", warnings}};
 }
@@ -70,8 +74,7 @@ void restoreAprioriOrbits(const json& saved, const DynamicsFactory& factory, con
     s.prn = prn;
     s.skip = j.at("skip").get<std::string>();
     // As aprioriOrbits makes the arc's model, with the fitted parameter values.
-    s.dynamics = factory.make(prn, orbits.arcStart() - 600.0, orbits.arcEnd() + 600.0,
-                              prn[0] == 'J' ? opt.srpQzss : opt.srpGps);
+    s.dynamics = factory.make(prn, orbits.dynamicsStart(), orbits.arcEnd(), prn[0] == 'J' ? opt.srpQzss : opt.srpGps);
     auto& f = s.dynamics.forces;
     const json& params = j.at("parameters");
     for (Eigen::Index i = 0; i < f.parameterCount(); ++i)
@@ -84,6 +87,9 @@ void restoreAprioriOrbits(const json& saved, const DynamicsFactory& factory, con
     s.clockRate = j.at("clock_rate").get<double>();
     s.aprioriFit.rms3d_m = j.at("fit_rms_m").get<double>();
     s.aprioriFit.fitted = s.skip.empty();
+    for (const auto& o : j.at("long_arc_samples"))
+      s.longArcSamples.push_back({orbits.arcStart() + o.at(0).get<double>(),
+                                  {o.at(1).get<double>(), o.at(2).get<double>(), o.at(3).get<double>()}});
     if (s.skip.empty()) s.clockEstimated.assign(orbits.grid().count, false);
     orbits.satellites()[prn] = std::move(s);
   }

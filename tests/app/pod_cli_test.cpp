@@ -243,3 +243,30 @@ TEST(CliPod, RealNetwork2016044AgainstEsa) {
   EXPECT_LT(v["clocks"]["median_rms_ns"].get<double>(), 0.7);
   EXPECT_GT(j["observations"].get<double>(), 50000);
 }
+
+// The same day on a long arc (--long-arc 24): the dynamics continue back over 2016-02-12, where
+// ESA's product of that day (the a priori, 96 epochs of 31 satellites) observes the orbit with
+// 2 cm per coordinate, as CODE's multi-day arcs carry the days before. Measured (2026-12-22):
+// GPS median 3D RMS 7.21 cm (R/A/C 2.17 / 8.42 / 3.72 cm) against 19.55 cm without; clocks
+// 0.35 ns; the orbits fit the 2016-02-12 positions to 2.07 cm (median). Issue 10 acceptance 0
+// asks < 10 cm (goal 5 cm) and phase RMS < 1.5 cm per station.
+TEST(CliPod, RealNetwork2016044LongArcAgainstEsa) {
+  MICHI_REQUIRE_DATA(kPrev);
+  MICHI_REQUIRE_DATA(kDay);
+  MICHI_REQUIRE_DATA("obs/2016_044_fullday/badg0440.16d.Z");
+  MICHI_REQUIRE_DATA("obs/2016_044_orekit/azbh0440.16d.Z");
+  const auto dir = michi::test::tempDir("cli_pod_real_long");
+  const auto pod = michi::test::runMichi(
+      "pod --day 2016-044 --obs " + data("obs/2016_044_fullday") + " " + data("obs/2016_044_orekit") + " --apriori " +
+      data(kPrev) + " --long-arc 24 --systems G --reference-sp3 " + data(kDay) + " --out " + (dir / "pod").string());
+  ASSERT_EQ(pod.status, 0) << pod.out;
+  EXPECT_NE(pod.out.find("long arc: 24.0 h before the arc, 2976 a priori positions"), std::string::npos) << pod.out;
+  const nlohmann::json j = readJson(dir / "pod" / "pod.json");
+  for (const auto& s : j["stations"]) {
+    EXPECT_TRUE(s["used"].get<bool>()) << s["station"];
+    EXPECT_LT(s["phase_rms_m"].get<double>(), 0.015) << s["station"];
+  }
+  const auto& v = j["validation"];
+  EXPECT_LT(v["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>(), 0.10);
+  EXPECT_LT(v["clocks"]["median_rms_ns"].get<double>(), 0.45);
+}

@@ -211,3 +211,34 @@ TEST_F(PodRestart, RerunRestoresTheSavedSteps) {
   EXPECT_EQ(readJson(out / "pod.json")["stations"].size(), 6u);
   EXPECT_NE(slurp(out / "products" / kSp3), products[kSp3]);
 }
+
+// A long arc (--long-arc 24: the a priori ESA positions of 2016-02-12 as observations of the
+// orbit): the positions are part of the saved a priori step. A run whose a priori step is
+// restored (a changed key of the solution) gives the figures of a fresh run with that key.
+TEST_F(PodRestart, LongArcSamplesAreRestored) {
+  MICHI_REQUIRE_DATA(kPrev);
+  MICHI_REQUIRE_DATA(kDay);
+  MICHI_REQUIRE_DATA(kSinex);
+  const fs::path out = *dir_ / "pod-long", fresh = *dir_ / "pod-long-fresh";
+  const auto first = michi::test::runMichi(pod(out) + " --long-arc 24");
+  ASSERT_EQ(first.status, 0) << first.out;
+  const auto restored = michi::test::runMichi(pod(out, "convergence.yaml") + " --long-arc 24");
+  ASSERT_EQ(restored.status, 0) << restored.out;
+  EXPECT_TRUE(cached(out)["a priori orbits"]);
+  EXPECT_FALSE(cached(out)["iterations"]);
+  const auto again = michi::test::runMichi(pod(fresh, "convergence.yaml") + " --long-arc 24");
+  ASSERT_EQ(again.status, 0) << again.out;
+  const nlohmann::json a = readJson(out / "pod.json"), b = readJson(fresh / "pod.json");
+  EXPECT_EQ(a["long_arc_h"].get<double>(), 24.0);
+  EXPECT_NEAR(a["sigma0"].get<double>(), b["sigma0"].get<double>(), 1e-9);
+  ASSERT_EQ(a["satellites"].size(), b["satellites"].size());
+  for (std::size_t i = 0; i < a["satellites"].size(); ++i) {
+    const auto &sa = a["satellites"][i], &sb = b["satellites"][i];
+    if (!sa["used"].get<bool>()) continue;
+    // esa18835.sp3: 96 epochs (00:00-23:45, 15 min) of 2016-02-12, every satellite in each.
+    EXPECT_EQ(sa["long_arc_samples"].get<int>(), 96) << sa["prn"];
+    EXPECT_EQ(sb["long_arc_samples"].get<int>(), 96) << sb["prn"];
+    EXPECT_NEAR(sa["long_arc_rms_m"].get<double>(), sb["long_arc_rms_m"].get<double>(), 1e-6) << sa["prn"];
+    EXPECT_LT(sa["long_arc_rms_m"].get<double>(), 0.05) << sa["prn"];
+  }
+}
