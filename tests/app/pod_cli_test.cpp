@@ -213,8 +213,8 @@ TEST(CliPod, HelpAndBadInput) {
 // product of 2016-02-12 fitted and propagated. Against ESA's final orbits of the day after a
 // 7-parameter Helmert: measured (2026-12-21) GPS median 3D RMS 19.95 cm (R/A/C 6.9/21.4/10.2 cm)
 // (the defaults: 7 deg mask, datum nnt+nnr, ECOM2 periodic terms constrained to 0.3 nm/s^2;
-// 22.9 cm at 10 deg); clocks 0.46 ns; phase RMS per station 0.6-1.1 cm. The thresholds hold those with margin (issue 10 asks < 10 cm: see the
-// closing note); phase RMS per station < 1.5 cm is the issue's criterion.
+// 22.9 cm at 10 deg); clocks 0.46 ns; phase RMS per station 0.6-1.1 cm. The thresholds hold those with margin (issue 10's < 10 cm is met on the
+// long arc: the next test); phase RMS per station < 1.5 cm is the issue's criterion.
 TEST(CliPod, RealNetwork2016044AgainstEsa) {
   MICHI_REQUIRE_DATA(kPrev);
   MICHI_REQUIRE_DATA(kDay);
