@@ -180,7 +180,15 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
                    const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
                    const io::AntennaCatalogue& antennas, NetworkOrbits& orbits, PodResult& res,
                    StepTimer& step) {
+  // A long arc's positions must be a precise product's: broadcast orbits are metres off.
+  if (opt.longArc_h > 0)
+    for (const auto& f : in.apriori)
+      if (isNavigationFile(f))
+        throw Error(fmt::format("pod: a long arc (pod.long_arc_h / --long-arc {}) needs an SP3 a priori (a previous "
+                                "day's product) for the positions before the day, not the navigation file {}",
+                                opt.longArc_h, f.string()));
   AprioriSamples a = aprioriSamples(in.apriori, opt, env, antennas, orbits, res, step);
+  std::set<std::string> fromFallback;
   if (!in.aprioriFallback.empty()) {
     // The fallback gives the satellites that the a priori lacks (a campaign's previous arc
     // without a satellite left out that day), never a second set of samples for one satellite.
@@ -191,10 +199,12 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
         a.orbits.samples[prn] = std::move(smp);
         a.clocks[prn] = std::move(fb.clocks[prn]);
         added.push_back(prn);
+        fromFallback.insert(prn);
       }
     if (!added.empty())
-      res.warnings.push_back(fmt::format("a priori of {} from the fallback ({})", fmt::join(added, " "),
-                                         in.aprioriFallback.front().string()));
+      res.warnings.push_back(fmt::format("a priori of {} from the fallback ({}){}", fmt::join(added, " "),
+                                         in.aprioriFallback.front().string(),
+                                         opt.longArc_h > 0 ? ", without long-arc positions" : ""));
     step.count("from the fallback", static_cast<double>(added.size()));
   }
   const PreciseOrbits& samples = a.orbits;
@@ -224,7 +234,8 @@ void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& con
       SatelliteDynamics ad = factory.make(prn, smp.front().epoch, smp.back().epoch, srp);
       SatelliteDynamics bd = factory.make(prn, orbits.dynamicsStart(), orbits.arcEnd(), srp);
       NetworkOrbits one(orbits.grid(), env, fit.propagation);
-      one.setLongArc(orbits.longArcBefore_s(), orbits.longArcUntil());
+      // Only the a priori's own positions observe a long arc, never a fallback's.
+      if (!fromFallback.count(prn)) one.setLongArc(orbits.longArcBefore_s(), orbits.longArcUntil());
       one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas,
                        opt.forceApriori == "fit");
       std::lock_guard<std::mutex> lock(m);

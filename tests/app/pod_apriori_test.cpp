@@ -213,3 +213,20 @@ TEST(CliPodApriori, FallbackGivesTheSatellitesTheAprioriLacks) {
   std::sort(rms.begin(), rms.end());
   EXPECT_LT(g05, 3.0 * rms[rms.size() / 2]) << "median " << rms[rms.size() / 2];
 }
+
+// A long arc observes the orbit with the a priori's positions at 2 cm: broadcast orbits
+// (metres off) are refused with a clear message, before any preprocessing.
+TEST(CliPodApriori, LongArcRefusesNavigationFiles) {
+  MICHI_REQUIRE_DATA(kNav);
+  const auto dir = michi::test::tempDir("cli_pod_long_nav");
+  const auto run = michi::test::runMichi(fmt::format("pod --day 2020-177 --obs {} --apriori {} --long-arc 24 --systems G --out {}",
+                                                     data("obs/2020_177/ESBC00DNK_R_20201770000_01D_30S_MO.crx.gz"),
+                                                     data(kNav), (dir / "pod").string()));
+  EXPECT_EQ(run.status, 1) << run.out;
+  EXPECT_NE(run.out.find("needs an SP3 a priori"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("ESBC00DNK_R_20201770000_01D_MN.rnx.gz"), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pod" / "products"));
+  const auto range = michi::test::runMichi("pod --day 2020-177 --obs /tmp --apriori x.sp3 --long-arc 40");
+  EXPECT_NE(range.status, 0);
+  EXPECT_NE(range.out.find("--long-arc"), std::string::npos) << range.out;
+}
