@@ -46,6 +46,10 @@ void summary(HtmlPage& page, const json& d) {
       {"day", text(d, "day")},
       {"span (GPST)", text(d, "start") + " .. " + text(d, "end")},
       {"arc (h)", fixed(number(d, "arc_h"), 1)},
+      {"long arc before it (h)", number(d, "long_arc_h").value_or(0) > 0
+                                     ? fmt::format("{:.1f} (a priori positions as observations, sigma {})", *number(d, "long_arc_h"),
+                                                   cm(number(d, "long_arc_sigma_m")))
+                                     : "none"},
       {"observations", text(d, "observations")},
       {"parameters (+ pre-eliminated epoch parameters)", text(d, "parameters") + " (+ " + text(d, "epoch_parameters") + ")"},
       {"sigma0", fixed(number(d, "sigma0"), 3)},
@@ -116,9 +120,12 @@ void satellites(HtmlPage& page, const json& d) {
     rows.push_back({text(s, "prn"), text(s, "block"), s.value("used", false) ? "yes" : "no", text(s, "observations"),
                     number(s, "phase_rms_m") ? fixed(*number(s, "phase_rms_m") * 1000, 1) : "",
                     number(s, "apriori_fit_rms_m") ? fixed(*number(s, "apriori_fit_rms_m") * 100, 1) : "",
+                    number(s, "long_arc_rms_m") ? fixed(*number(s, "long_arc_rms_m") * 100, 1) : "",
                     fixed(number(s, "beta_deg"), 1), text(s, "reason")});
   if (rows.empty()) return page.missing("satellites", "pod.json has no 'satellites'");
-  page.table({"satellite", "block", "used", "observations", "phase RMS (mm)", "a priori fit RMS (cm)", "beta (deg)", "reason"}, rows);
+  page.table({"satellite", "block", "used", "observations", "phase RMS (mm)", "a priori fit RMS (cm)",
+              "long-arc positions RMS (cm)", "beta (deg)", "reason"},
+             rows);
 }
 
 // Bars R/A/C (+ 3D) per satellite of a list of {sat, rms_rac_m[3], rms_3d_m}, and its table.

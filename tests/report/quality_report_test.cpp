@@ -84,7 +84,24 @@ TEST(QualityReport, DayPageHasEveryPart) {
     EXPECT_NE(html.find(part), std::string::npos) << part;
   // The pooled band RMS: sqrt((100 * 12^2 + 0) / 100) = 12.00 mm in the 10-20 band.
   EXPECT_NE(html.find("<td>10-20</td><td>12.00</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>long arc before it (h)</td><td>none</td>"), std::string::npos);
   expectSelfContained(html);
+}
+
+// A long-arc run (michi pod --long-arc): the summary names it, the satellites' table gives the
+// RMS of each orbit against the a priori positions before the day.
+TEST(QualityReport, DayPageShowsTheLongArc) {
+  TempDir t;
+  nlohmann::json j = podJson();
+  j["long_arc_h"] = 24.0;
+  j["long_arc_sigma_m"] = 0.02;
+  j["satellites"][0]["long_arc_samples"] = 96;
+  j["satellites"][0]["long_arc_rms_m"] = 0.0207;
+  write(t.path / "pod.json", j.dump());
+  const std::string html = dayReport(t.path, {}).html();
+  EXPECT_NE(html.find("<td>24.0 (a priori positions as observations, sigma 2.00 cm)</td>"), std::string::npos);
+  EXPECT_NE(html.find("long-arc positions RMS (cm)"), std::string::npos);
+  EXPECT_NE(html.find("<td>2.1</td>"), std::string::npos);  // 0.0207 m
 }
 
 TEST(QualityReport, MissingAndMalformedInputsAreNamed) {
