@@ -1,7 +1,6 @@
 #include "pod/network_pod.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
@@ -11,9 +10,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
-#include <mutex>
-#include <set>
-#include <thread>
 
 #include "attitude/satellite_catalogue.hpp"
 #include "core/error.hpp"
@@ -24,19 +20,18 @@
 #include "io/blq.hpp"
 #include "io/sinex.hpp"
 #include "io/sinex_writer.hpp"
-#include "obs/gnss_signals.hpp"
 #include "pod/ambiguity_resolution.hpp"
 #include "pod/arc_inputs.hpp"
-#include "pod/broadcast_apriori.hpp"
+#include "pod/network_apriori.hpp"
 #include "pod/network_normals.hpp"
 #include "pod/network_orbits.hpp"
 #include "pod/network_biases.hpp"
 #include "pod/network_products.hpp"
 #include "pod/ppp_solve.hpp"
 #include "pod/ppp_station.hpp"
-#include "pod/precise_orbit.hpp"
 #include "pod/step_cache.hpp"
 #include "pod/step_results.hpp"
+#include "pod/step_timer.hpp"
 #include "time/calendar.hpp"
 
 namespace michi::pod {
@@ -44,8 +39,8 @@ namespace michi::pod {
 namespace {
 
 using detail::NetworkStation;
+using detail::StepTimer;
 using Clock = std::chrono::steady_clock;
-constexpr double kC = obs::kSpeedOfLight;
 
 double peakRssMb() {
   rusage ru{};
@@ -53,36 +48,6 @@ double peakRssMb() {
   return static_cast<double>(ru.ru_maxrss) / 1024.0;
 }
 
-// One named step: its wall time and counts into the result, logged.
-class StepTimer {
- public:
-  StepTimer(PodResult& r, std::string name, const PodProgress& progress)
-      : r_(r), progress_(progress), t0_(Clock::now()) {
-    r_.steps.push_back({std::move(name), 0.0, false, {}});
-    say(fmt::format("step {}: {}", r_.steps.size(), r_.steps.back().name));
-  }
-  ~StepTimer() {
-    PodStep& s = r_.steps.back();
-    s.seconds = std::chrono::duration<double>(Clock::now() - t0_).count();
-    std::string counts;
-    for (const auto& [k, v] : s.counts) counts += fmt::format(", {} {}", k, v);
-    say(fmt::format("  {} done in {:.1f} s{}", s.name, s.seconds, counts));
-  }
-  void count(const std::string& k, double v) { r_.steps.back().counts[k] = v; }
-  void cached() {
-    r_.steps.back().cached = true;
-    say("  " + r_.steps.back().name + ": inputs unchanged, restored from the saved step");
-  }
-  void say(const std::string& line) const {
-    spdlog::info("pod: {}", line);
-    if (progress_) progress_(line);
-  }
-
- private:
-  PodResult& r_;
-  const PodProgress& progress_;
-  Clock::time_point t0_;
-};
 
 // "2016-044" -> (year, doy).
 std::pair<int, int> parseDay(const std::string& day) {
@@ -105,159 +70,6 @@ struct Tables {
   std::optional<io::SinexData> sinex;
   std::optional<std::map<std::string, io::OceanLoadingCoefficients>> blq;
 };
-
-// The a priori SP3 files, or the broadcast orbits of RINEX navigation files sampled over the
-// arc as one SP3 (pod/broadcast_apriori.hpp); the kind is told by content, not by name.
-std::vector<io::Sp3Data> aprioriFiles(const std::vector<std::filesystem::path>& paths, const PodOptions& opt,
-                                      const io::AntennaCatalogue& antennas,
-                                      const NetworkOrbits& orbits, const time::TimeScales& scales,
-                                      PodResult& res, StepTimer& step) {
-  std::vector<std::filesystem::path> nav;
-  std::vector<io::Sp3Data> files;
-  for (const auto& f : paths) {
-    if (isNavigationFile(f)) nav.push_back(f);
-    else files.push_back(io::readSp3(f, scales, io::Sp3Mode::Lenient));
-  }
-  if (nav.empty()) return files;
-  if (!files.empty())
-    throw Error("pod --apriori: give either SP3 files or RINEX navigation files, not both");
-  BroadcastSampling smp;
-  smp.from = orbits.arcStart();
-  smp.to = orbits.arcStart() + opt.arc_h * 3600.0;
-  smp.interval_s = 300.0;
-  smp.systems = opt.station.systems;
-  smp.antennas = &antennas;
-  BroadcastApriori b = broadcastApriori(nav, smp, scales);
-  for (auto& w : b.warnings) res.warnings.push_back("broadcast a priori: " + w);
-  if (!b.withoutPco.empty())
-    res.warnings.push_back(fmt::format("broadcast a priori: no ANTEX PCO for {}: antenna phase centre kept "
-                                       "(~1 m radial a priori error, estimated)", fmt::join(b.withoutPco, " ")));
-  step.count("broadcast ephemerides", static_cast<double>(b.ephemerides));
-  step.count("unhealthy ephemerides", static_cast<double>(b.unhealthy));
-  files.push_back(std::move(b.orbits));
-  return files;
-}
-
-// One a priori source (SP3 files or navigation files): positions in GCRS and clock records.
-struct AprioriSamples {
-  PreciseOrbits orbits;
-  std::map<std::string, ClockSamples> clocks;
-};
-
-AprioriSamples aprioriSamples(const std::vector<std::filesystem::path>& paths, const PodOptions& opt,
-                              const force::EnvironmentProvider& env, const io::AntennaCatalogue& antennas,
-                              const NetworkOrbits& orbits, PodResult& res, StepTimer& step) {
-  const auto& scales = env.timeScales();
-  std::vector<io::Sp3Data> files = aprioriFiles(paths, opt, antennas, orbits, scales, res, step);
-  std::vector<const io::Sp3Data*> ptr;
-  for (const auto& f : files) ptr.push_back(&f);
-  std::sort(ptr.begin(), ptr.end(), [](auto* a, auto* b) { return a->header.firstEpoch < b->header.firstEpoch; });
-  const time::Epoch first = ptr.front()->epochs.front().time, last = ptr.back()->epochs.back().time;
-  // The a priori must be of the arc or end just before it (the previous day's product): the
-  // environment of the run covers no more, and a fit extrapolated over days is no a priori.
-  const auto iso = [&](const time::Epoch& t) { return scales.iso(t, time::TimeScale::GPST, 0); };
-  if (last < orbits.arcStart() - 36 * 3600.0 || orbits.arcEnd() < first)
-    throw Error(fmt::format("pod: the a priori orbits ({}{}) cover {} .. {}, not the arc {} .. {}: "
-                            "give SP3 files of the day or of the day before",
-                            paths.front().string(), paths.size() > 1 ? ", ..." : "",
-                            iso(first), iso(last), iso(orbits.arcStart()), iso(orbits.arcEnd())));
-  AprioriSamples out{preciseOrbitsInGcrs(ptr, env, first, last), {}};
-  for (const auto* f : ptr)
-    for (const auto& e : f->epochs)
-      for (const auto& r : e.records)
-        if (r.clock_s && !r.clockEvent) {
-          auto& c = out.clocks[r.sat];
-          if (!c.t.empty() && !(c.t.back() < e.time)) continue;  // midnight epoch in both files
-          c.t.push_back(e.time);
-          c.clock_s.push_back(*r.clock_s);
-        }
-  return out;
-}
-
-// The a priori orbits and clocks: the dynamic model fitted to the a priori SP3 (or sampled
-// broadcast) positions and propagated over the arc (2 threads), clocks from their clock records.
-void aprioriOrbits(const PodInputs& in, const PodOptions& opt, const Config& config,
-                   const std::filesystem::path& dataDir, const force::EnvironmentProvider& env,
-                   const io::AntennaCatalogue& antennas, NetworkOrbits& orbits, PodResult& res,
-                   StepTimer& step) {
-  // A long arc's positions must be a precise product's: broadcast orbits are metres off.
-  if (opt.longArc_h > 0)
-    for (const auto& f : in.apriori)
-      if (isNavigationFile(f))
-        throw Error(fmt::format("pod: a long arc (pod.long_arc_h / --long-arc {}) needs an SP3 a priori (a previous "
-                                "day's product) for the positions before the day, not the navigation file {}",
-                                opt.longArc_h, f.string()));
-  AprioriSamples a = aprioriSamples(in.apriori, opt, env, antennas, orbits, res, step);
-  std::set<std::string> fromFallback;
-  if (!in.aprioriFallback.empty()) {
-    // The fallback gives the satellites that the a priori lacks (a campaign's previous arc
-    // without a satellite left out that day), never a second set of samples for one satellite.
-    AprioriSamples fb = aprioriSamples(in.aprioriFallback, opt, env, antennas, orbits, res, step);
-    std::vector<std::string> added;
-    for (auto& [prn, smp] : fb.orbits.samples)
-      if (const auto it = a.orbits.samples.find(prn); it == a.orbits.samples.end() || it->second.size() < 8) {
-        a.orbits.samples[prn] = std::move(smp);
-        a.clocks[prn] = std::move(fb.clocks[prn]);
-        added.push_back(prn);
-        fromFallback.insert(prn);
-      }
-    if (!added.empty())
-      res.warnings.push_back(fmt::format("a priori of {} from the fallback ({}){}", fmt::join(added, " "),
-                                         in.aprioriFallback.front().string(),
-                                         opt.longArc_h > 0 ? ", without long-arc positions" : ""));
-    step.count("from the fallback", static_cast<double>(added.size()));
-  }
-  const PreciseOrbits& samples = a.orbits;
-  std::map<std::string, ClockSamples>& clocks = a.clocks;
-  std::vector<std::string> sats;
-  for (const auto& [prn, s] : samples.samples) {
-    const bool wanted = in.satellites.empty()
-                            ? opt.station.systems.find(prn[0]) != std::string::npos
-                            : std::find(in.satellites.begin(), in.satellites.end(), prn) != in.satellites.end();
-    if (wanted) sats.push_back(prn);
-  }
-  const DynamicsFactory factory(DynamicsOptions::fromConfig(config, dataDir), dataDir, env);
-  const std::vector<ParameterSigma> sigmas = parseParameterSigmas(opt.parameterSigmas);
-  OrbitFitOptions fit;
-  fit.sigma_m = config.section("fit").getDouble("sigma_m");
-  fit.propagation.rtol = config.section("fit").getDouble("rtol");
-  std::mutex m;
-  std::atomic<int> done{0};
-  parallelFor(sats.size(), opt.threads, [&](std::size_t i) {
-    const std::string& prn = sats[i];
-    const std::string srp = prn[0] == 'J' ? opt.srpQzss : opt.srpGps;
-    const auto& smp = samples.samples.at(prn);
-    try {
-      // The spans set the empirical-acceleration pieces (force/empirical_acceleration.hpp:
-      // the first and last extend beyond them): those of the fit over its samples, those of
-      // the estimation over the arc (a span with margins would add a 20-minute piece).
-      SatelliteDynamics ad = factory.make(prn, smp.front().epoch, smp.back().epoch, srp);
-      SatelliteDynamics bd = factory.make(prn, orbits.dynamicsStart(), orbits.arcEnd(), srp);
-      NetworkOrbits one(orbits.grid(), env, fit.propagation);
-      // Only the a priori's own positions observe a long arc, never a fallback's.
-      if (!fromFallback.count(prn)) one.setLongArc(orbits.longArcBefore_s(), orbits.longArcUntil());
-      one.addSatellite(prn, std::move(ad), smp, clocks[prn], std::move(bd), fit, sigmas,
-                       opt.forceApriori == "fit");
-      std::lock_guard<std::mutex> lock(m);
-      orbits.satellites()[prn] = std::move(one.satellites().at(prn));
-    } catch (const Error& e) {
-      std::lock_guard<std::mutex> lock(m);
-      res.warnings.push_back(fmt::format("{}: no dynamic model ({}): left out", prn, e.what()));
-    }
-    step.say(fmt::format("  a priori orbit {} ({}/{})", prn, ++done, sats.size()));
-  });
-  std::size_t used = 0;
-  for (const auto& [prn, s] : orbits.satellites()) {
-    if (s.skip.empty()) ++used;
-    else res.warnings.push_back(prn + ": " + s.skip);
-  }
-  step.count("satellites", static_cast<double>(used));
-  step.count("left out", static_cast<double>(orbits.satellites().size() - used));
-  if (used == 0)
-    throw Error(fmt::format("pod: no satellite has a usable a priori orbit from {}{}",
-                            in.apriori.front().string(),
-                            res.warnings.empty() ? "" : " (" + res.warnings.back() + ")"));
-}
 
 // Reads and preprocesses every station (2 threads); stations that cannot be used are reported
 // and left out.
@@ -734,7 +546,7 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
       step.cached();
     } else {
       const std::size_t w0 = res.warnings.size();
-      aprioriOrbits(in, o, config, dataDir, env, tables.antennas, orbits, res, step);
+      detail::aprioriOrbits(in, o, config, dataDir, env, tables.antennas, orbits, res, step);
       cache.save("apriori_orbits", aprioriKey,
                  detail::saveAprioriOrbits(orbits, {res.warnings.begin() + static_cast<std::ptrdiff_t>(w0), res.warnings.end()}));
     }
