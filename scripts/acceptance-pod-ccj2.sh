@@ -53,18 +53,4 @@ ppp() {  # name, product args...
 }
 ppp michi --sp3 "$msp3" --clk "$mclk"
 ppp code --sp3 "$eph"
-python3 - "$work/ppp_michi.json" "$work/ppp_code.json" <<'PY'
-import json, math, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-def enu(ref, d):
-    lat, lon = math.radians(ref["lat_deg"]), math.radians(ref["lon_deg"])
-    sl, cl, so, co = math.sin(lat), math.cos(lat), math.sin(lon), math.cos(lon)
-    return (-so*d[0]+co*d[1], -sl*co*d[0]-sl*so*d[1]+cl*d[2], cl*co*d[0]+cl*so*d[1]+sl*d[2])
-for name, r in (("michi SP3+CLK", a), ("CODE EPH", b)):
-    per = r.get("per_system", {})
-    txt = ", ".join(f"{k} {v['phase_rms_m']*100:.2f} cm ({v['observations']} obs)" for k, v in sorted(per.items()))
-    print(f"   {name:14s}: IF phase RMS {r['phase_rms_m']*100:.2f} cm; per system: {txt}")
-d = [x - y for x, y in zip(a["position_ecef_m"], b["position_ecef_m"])]
-e, n, u = enu(b["position_geodetic"], d)
-print(f"   position (michi products - CODE): E {e*1e3:.1f} N {n*1e3:.1f} U {u*1e3:.1f} mm, 3D {math.sqrt(e*e+n*n+u*u)*1e3:.1f} mm")
-PY
+python3 "$root/scripts/ppp-difference.py" "$work/ppp_michi.json" "michi SP3+CLK" "$work/ppp_code.json" "CODE EPH"

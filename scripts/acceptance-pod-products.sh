@@ -45,21 +45,8 @@ ppp() {  # name, product args...
 }
 ppp michi --sp3 "$msp3" --clk "$mclk"
 ppp code --sp3 "$cod"
-python3 - "$work/ppp_michi.json" "$work/ppp_code.json" <<'PY'
-import json, math, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-def enu(ref, d):
-    lat, lon = math.radians(ref["lat_deg"]), math.radians(ref["lon_deg"])
-    sl, cl, so, co = math.sin(lat), math.cos(lat), math.sin(lon), math.cos(lon)
-    return (-so*d[0]+co*d[1], -sl*co*d[0]-sl*so*d[1]+cl*d[2], cl*co*d[0]+cl*so*d[1]+sl*d[2])
-for name, r in (("michi SP3+CLK", a), ("CODE SP3", b)):
-    print(f"   {name:14s}: IF phase RMS {r['phase_rms_m']*100:.2f} cm, code RMS {r['code_rms_m']:.2f} m, "
-          f"kept {r['kept_fraction']*100:.1f} %, {r['kept_phase']} phase obs, skipped satellites {r.get('skipped_satellites', [])}")
-d = [x - y for x, y in zip(a["position_ecef_m"], b["position_ecef_m"])]
-e, n, u = enu(b["position_geodetic"], d)
-print(f"   position (michi products - CODE): E {e*1e3:.1f} N {n*1e3:.1f} U {u*1e3:.1f} mm, 3D {math.sqrt(e*e+n*n+u*u)*1e3:.1f} mm")
-print("   (acceptance 2: phase RMS < 1.2 cm, position within 2 cm)")
-PY
+python3 "$root/scripts/ppp-difference.py" "$work/ppp_michi.json" "michi SP3+CLK" "$work/ppp_code.json" "CODE SP3"
+echo "   (acceptance 2: phase RMS < 1.2 cm, position within 2 cm)"
 echo
 echo "-- acceptance 3: Debian rtklib rnx2rtkp ppp-static (GPS, 5 min, forward filter, last epoch)"
 command -v rnx2rtkp > /dev/null || { echo "   rnx2rtkp missing (apt-get install rtklib): skipped"; exit 0; }

@@ -208,12 +208,23 @@ TEST(CliPod, HelpAndBadInput) {
   EXPECT_NE(frac.out.find("pod.screening_last_fraction 2"), std::string::npos) << frac.out;
 }
 
+namespace {
+
+// michi pod of the real 2016-02-13 network (every file of obs/2016_044_fullday and
+// obs/2016_044_orekit, GPS, a priori ESA 2016-02-12, reference ESA 2016-02-13) into out.
+std::string realDayPod(const std::filesystem::path& out, const std::string& extra) {
+  return "pod --day 2016-044 --obs " + data("obs/2016_044_fullday") + " " + data("obs/2016_044_orekit") + " --apriori " +
+         data(kPrev) + extra + " --systems G --reference-sp3 " + data(kDay) + " --out " + out.string();
+}
+
+}  // namespace
+
 // The real 2016-02-13 network: 11 full-day stations + 9 of the 5 h windows (the 6 windows of
 // stations that have a full day are left out, named), GPS, 24 h at 5 min, a priori = the ESA
 // product of 2016-02-12 fitted and propagated. Against ESA's final orbits of the day after a
-// 7-parameter Helmert: measured (2026-12-21) GPS median 3D RMS 19.95 cm (R/A/C 6.9/21.4/10.2 cm)
+// 7-parameter Helmert: measured (2026-12-22) GPS median 3D RMS 19.55 cm (R/A/C 6.81/20.98/10.20 cm)
 // (the defaults: 7 deg mask, datum nnt+nnr, ECOM2 periodic terms constrained to 0.3 nm/s^2;
-// 22.9 cm at 10 deg); clocks 0.46 ns; phase RMS per station 0.6-1.1 cm. The thresholds hold those with margin (issue 10's < 10 cm is met on the
+// 22.9 cm at 10 deg); clocks 0.43 ns; phase RMS per station 0.6-1.1 cm. The thresholds hold those with margin (issue 10's < 10 cm is met on the
 // long arc: the next test); phase RMS per station < 1.5 cm is the issue's criterion.
 TEST(CliPod, RealNetwork2016044AgainstEsa) {
   MICHI_REQUIRE_DATA(kPrev);
@@ -221,10 +232,7 @@ TEST(CliPod, RealNetwork2016044AgainstEsa) {
   MICHI_REQUIRE_DATA("obs/2016_044_fullday/badg0440.16d.Z");
   MICHI_REQUIRE_DATA("obs/2016_044_orekit/azbh0440.16d.Z");
   const auto dir = michi::test::tempDir("cli_pod_real");
-  const auto pod = michi::test::runMichi(
-      "pod --day 2016-044 --obs " +
-      data("obs/2016_044_fullday") + " " + data("obs/2016_044_orekit") + " --apriori " + data(kPrev) +
-      " --systems G --reference-sp3 " + data(kDay) + " --out " + (dir / "pod").string());
+  const auto pod = michi::test::runMichi(realDayPod(dir / "pod", ""));
   ASSERT_EQ(pod.status, 0) << pod.out;
   const nlohmann::json j = readJson(dir / "pod" / "pod.json");
   int used = 0;
@@ -256,9 +264,7 @@ TEST(CliPod, RealNetwork2016044LongArcAgainstEsa) {
   MICHI_REQUIRE_DATA("obs/2016_044_fullday/badg0440.16d.Z");
   MICHI_REQUIRE_DATA("obs/2016_044_orekit/azbh0440.16d.Z");
   const auto dir = michi::test::tempDir("cli_pod_real_long");
-  const auto pod = michi::test::runMichi(
-      "pod --day 2016-044 --obs " + data("obs/2016_044_fullday") + " " + data("obs/2016_044_orekit") + " --apriori " +
-      data(kPrev) + " --long-arc 24 --systems G --reference-sp3 " + data(kDay) + " --out " + (dir / "pod").string());
+  const auto pod = michi::test::runMichi(realDayPod(dir / "pod", " --long-arc 24"));
   ASSERT_EQ(pod.status, 0) << pod.out;
   EXPECT_NE(pod.out.find("long arc: 24.0 h before the arc, 2976 a priori positions"), std::string::npos) << pod.out;
   const nlohmann::json j = readJson(dir / "pod" / "pod.json");
