@@ -223,6 +223,11 @@ pod:
   datum_sigma_m: 0.001
   # Sigma of the other a priori coordinates (m): loose.
   loose_sigma_m: 10.0
+  # Stations the SINEX lacks: spp (a priori = their single point position over the arc, with
+  # --navigation files, else those of --apriori, else the a priori SP3 orbits and clocks; the
+  # "spp" section's options at the POD's interval), header (the RINEX APPROX POSITION XYZ) or
+  # leave_out (reported and left out). Never fiducial: loose_sigma_m.
+  stations_not_in_sinex: spp
   # Iterations end when the largest orbit and station corrections are below this (m).
   convergence_m: 0.002
   max_iterations: 6

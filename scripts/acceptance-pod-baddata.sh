@@ -14,7 +14,8 @@
 # reuse, e.g. the one of scripts/bench-pod.sh; it is checked: one station is simulated again and
 # must be byte-identical, else the clean network is simulated again); BADDATA_POD_ARGS (extra
 # `michi pod` arguments, default "--systems G": GPS only, GPS+QZSS takes twice as long);
-# BADDATA_CLEAN_POD (a finished clean POD folder of the same arguments to reuse).
+# BADDATA_CLEAN_POD (a finished clean POD folder of the same arguments to reuse); BADDATA_CONFIG
+# (a configuration file for both PODs, e.g. pod: {stations_not_in_sinex: leave_out}).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 michi="$(realpath "${1:-$root/build/michi}")"
@@ -70,7 +71,7 @@ run_pod() {  # name obs-dir sinex
   local out="$work/pod-$1"
   if [ -f "$out/pod.json" ] && [ -f "$out/.complete" ]; then echo "-- pod $1: reused $out"; return; fi
   rm -rf "$out"
-  local cmd=("$michi" --data "$data" pod --day 2020-177 --obs "$2" --apriori "$clean"/apriori/*.SP3
+  local cmd=("$michi" --data "$data" ${BADDATA_CONFIG:+--config "$BADDATA_CONFIG"} pod --day 2020-177 --obs "$2" --apriori "$clean"/apriori/*.SP3
              --stations "$3" --reference-sp3 "$cod" --reference-clk "$clean/truth/satellite_clocks.clk"
              "${pod_args[@]}" --out "$out")
   echo "-- pod $1: ${cmd[*]}"

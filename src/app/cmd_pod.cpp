@@ -23,7 +23,7 @@ namespace {
 
 struct PodArgs {
   std::string day, out = "out/pod", json, sats;
-  std::vector<std::string> obs, apriori, aprioriFallback, atx;
+  std::vector<std::string> obs, apriori, aprioriFallback, atx, navigation;
   std::string stations, blq;
   std::vector<std::string> refSp3, refClk, previous;
   double interval = 0, mask = -1, arc = 0, longArc = -1;
@@ -372,6 +372,7 @@ void addPodCommand(CLI::App& app, Context& ctx) {
   cmd->add_option("--day", a->day, "The day, YYYY-DDD (GPST)")->required();
   cmd->add_option("--obs", a->obs, "RINEX observation files or folders of them (one station per file)")->required();
   cmd->add_option("--apriori", a->apriori, "A priori orbits: SP3 (a previous day's product, a perturbed truth) or RINEX navigation files (GPS/QZSS LNAV broadcast orbits and clocks, sampled every 5 min), told apart by content; fitted and propagated")->required();
+  cmd->add_option("--navigation", a->navigation, "RINEX navigation files for the SPP a priori of the stations the SINEX lacks (pod.stations_not_in_sinex; default: the a priori orbits and clocks)")->check(CLI::ExistingFile);
   cmd->add_option("--apriori-fallback", a->aprioriFallback, "A priori orbits of the same kinds for the satellites that --apriori lacks (a campaign: the previous day's arc first, the day's navigation files or SP3 for a satellite left out of it)");
   cmd->add_option("--atx", a->atx, "Antenna files (ANTEX/NGS) (default: pod.antennas)");
   cmd->add_option("--stations", a->stations, "SINEX station coordinates (default: pod.stations; 'none')");
@@ -410,6 +411,7 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     in.day = a->day;
     in.observations = observationFiles(a->obs);
     for (const auto& f : a->apriori) in.apriori.push_back(f);
+    for (const auto& f : a->navigation) in.navigation.push_back(f);
     for (const auto& f : a->aprioriFallback) in.aprioriFallback.push_back(f);
     if (!a->atx.empty())
       for (const auto& f : a->atx) in.antennas.push_back(f);

@@ -1,4 +1,5 @@
-// michi spp: single point positioning of one station from code and broadcast ephemerides.
+// michi spp: single point positioning of one station from code and broadcast ephemerides (or
+// precise SP3 orbits and clocks).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -17,7 +18,7 @@ namespace {
 
 struct SppArgs {
   std::string obs, json, epochs, systems, from, to, ionosphere;
-  std::vector<std::string> nav;
+  std::vector<std::string> nav, sp3, clk;
   double interval = -1, mask = -1;
 };
 
@@ -100,10 +101,13 @@ void printSummary(const pod::SppResult& r) {
 }  // namespace
 
 void addSppCommand(CLI::App& app, Context& ctx) {
-  auto* cmd = app.add_subcommand("spp", "Single point positioning from code and broadcast ephemerides");
+  auto* cmd = app.add_subcommand("spp", "Single point positioning from code and broadcast (or precise) ephemerides");
   auto a = std::make_shared<SppArgs>();
   cmd->add_option("--obs", a->obs, "RINEX observation file (RINEX 2/3/4, CRX, .gz)")->required();
-  cmd->add_option("--nav", a->nav, "RINEX navigation files (GPS/QZSS LNAV)")->required();
+  auto* nav = cmd->add_option("--nav", a->nav, "RINEX navigation files (GPS/QZSS LNAV)");
+  auto* sp3 = cmd->add_option("--sp3", a->sp3, "Precise orbits (SP3) instead of --nav: IF code only");
+  cmd->add_option("--clk", a->clk, "RINEX clock files for --sp3 (default: the SP3 clocks)")->needs(sp3);
+  nav->excludes(sp3);
   cmd->add_option("--systems", a->systems, "Systems, e.g. G or GJ (default: spp.systems)");
   cmd->add_option("--interval", a->interval, "Processing interval in s, 0 = all (default: spp.interval_s)");
   cmd->add_option("--elevation-mask", a->mask, "Elevation mask in degrees (default: spp.elevation_mask_deg)");
@@ -126,6 +130,15 @@ void addSppCommand(CLI::App& app, Context& ctx) {
     pod::SppInputs in;
     in.observations = a->obs;
     for (const auto& f : a->nav) in.navigation.push_back(f);
+    if (a->nav.empty() && a->sp3.empty()) throw Error("spp: give --nav or --sp3");
+    std::optional<obs::PreciseEphemeris> precise;
+    std::optional<pod::detail::PreciseSatelliteSource> source;
+    if (!a->sp3.empty()) {
+      const std::vector<std::filesystem::path> sp3Files(a->sp3.begin(), a->sp3.end());
+      const std::vector<std::filesystem::path> clkFiles(a->clk.begin(), a->clk.end());
+      precise.emplace(sp3Files, clkFiles, scales);
+      in.precise = &source.emplace(*precise);
+    }
     const pod::SppResult r =
         pod::runSpp(in, opt, scales, [](const std::string& stage) { spdlog::info("spp: {}", stage); });
     emitReport(

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <cmath>
 
 #include "attitude/satellite_catalogue.hpp"
@@ -31,6 +32,7 @@
 #include "pod/ppp_station.hpp"
 #include "pod/step_cache.hpp"
 #include "pod/step_results.hpp"
+#include "pod/station_apriori.hpp"
 #include "pod/step_timer.hpp"
 #include "time/calendar.hpp"
 
@@ -78,9 +80,13 @@ std::vector<NetworkStation> prepareStations(const std::vector<std::vector<std::f
                                             const PodInputs& in, const NetworkOrbits& orbits,
                                             const force::EnvironmentProvider& env, PodResult& res,
                                             StepTimer& step) {
-  const detail::StationTables st{tables.antennas, *tables.catalogue,
-                                 tables.sinex ? &*tables.sinex : nullptr, in.sinex.string(),
-                                 tables.blq ? &*tables.blq : nullptr, in.blq.string()};
+  detail::StationTables st{tables.antennas, *tables.catalogue,
+                           tables.sinex ? &*tables.sinex : nullptr, in.sinex.string(),
+                           tables.blq ? &*tables.blq : nullptr, in.blq.string(), nullptr, {}};
+  // The stations the SINEX lacks: an SPP with the --navigation files or the a priori orbits.
+  const detail::StationApriori notInSinex(opt.stationsNotInSinex, opt.spp, in.navigation, orbits,
+                                          env.timeScales(), *opt.station.from, *opt.station.to);
+  st.notInSinex = std::cref(notInSinex);
   std::vector<NetworkStation> all(files.size());
   std::vector<std::string> errors(files.size());
   const PppProgress quiet;
@@ -461,6 +467,10 @@ PodOptions PodOptions::fromConfig(const Config& root) {
   o.datum = p.getChoice("datum", {"nnr", "nnt+nnr", "fiducial"});
   o.datumSigma_m = p.getDouble("datum_sigma_m");
   o.looseSigma_m = p.getDouble("loose_sigma_m");
+  o.stationsNotInSinex = p.getChoice("stations_not_in_sinex", {"spp", "header", "leave_out"});
+  o.spp = SppOptions::fromConfig(root);
+  o.spp.interval_s = o.station.interval_s;
+  o.spp.systems = o.station.systems;
   o.convergence_m = p.getDouble("convergence_m");
   o.maxIterations = static_cast<int>(p.getInt("max_iterations"));
   o.minSatelliteHours = p.getDouble("min_satellite_hours");

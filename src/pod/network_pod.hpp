@@ -32,6 +32,7 @@
 #include "pod/dynamics.hpp"
 #include "pod/network_eop.hpp"
 #include "pod/ppp.hpp"
+#include "pod/spp.hpp"
 
 namespace michi::pod {
 
@@ -69,6 +70,10 @@ struct PodOptions {
   std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
   double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
   double looseSigma_m = 10.0;     // other coordinates
+  // Stations the SINEX lacks: "spp", "header" or "leave_out" (pod/station_apriori.hpp); the SPP
+  // with the "spp" section's options at the POD's interval.
+  std::string stationsNotInSinex = "spp";
+  SppOptions spp;
   double convergence_m = 0.002;   // largest orbit / station correction that ends the iterations
   int maxIterations = 6;
   // A screening round that rejects at most this fraction of the observations (and splits no
@@ -92,6 +97,8 @@ struct PodInputs {
                                                      // perturbed truth) or RINEX navigation
   std::vector<std::filesystem::path> aprioriFallback;  // the same kinds, for the satellites
                                                        // that apriori lacks (campaigns)
+  std::vector<std::filesystem::path> navigation;     // RINEX navigation files for the SPP a
+                                                     // priori of stations the SINEX lacks
   std::vector<std::filesystem::path> antennas;       // ANTEX / NGS, searched in order
   std::filesystem::path sinex;                       // station coordinates (optional)
   std::filesystem::path blq;                         // ocean loading (optional)

@@ -235,7 +235,8 @@ PppResult runPpp(const PppInputs& in, const PppOptions& opt, const time::TimeSca
                                      in.sinex.string(),
                                      blq ? &*blq : nullptr,
                                      in.blq.string(),
-                                     in.biases.empty() ? nullptr : &biases};
+                                     in.biases.empty() ? nullptr : &biases,
+                                     {}};
 
   // --- observations, satellites, candidates and epochs -----------------------------------
   // The satellite source is only asked has() until the environment exists.

@@ -64,9 +64,12 @@ Eigen::Vector3d aprioriPosition(const std::filesystem::path& file, const io::Rin
     if (auto p = tables.sinex->positionAt(res.station.substr(0, 4), firstObs, true)) {
       apriori = *p;
       res.aprioriSource = "sinex";
-    } else {
+    } else if (!tables.notInSinex) {
       rep.warn(fmt::format("station {} not in {}: a priori from the RINEX header", res.station,
                            tables.sinexName));
+    } else if (const auto q = tables.notInSinex(file, data, rep)) {
+      apriori = *q;
+      res.aprioriSource = "spp";
     }
   }
   if (apriori.norm() < 6.0e6)

@@ -6,6 +6,8 @@
 // observations with exactly the same code. Not a public API.
 #include <Eigen/Core>
 
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,6 +36,10 @@ struct StationTables {
   const std::map<std::string, io::OceanLoadingCoefficients>* blq = nullptr;
   std::string blqName;
   const obs::ObservableBiases* biases = nullptr;  // satellite OSBs to apply (PPP-AR), or none
+  // For a station the SINEX lacks (none: the RINEX header, warned): its a priori position, or
+  // nullopt for the header; throws to leave the station out (pod/station_apriori.hpp).
+  std::function<std::optional<Eigen::Vector3d>(const std::filesystem::path&, const io::RinexObsData&,
+                                               const struct Reporter&)> notInSinex;
 };
 
 // Progress messages and warnings (logged and kept in the station's result).

@@ -17,6 +17,7 @@
 #include "io/rinex_obs.hpp"
 #include "obs/gnss_signals.hpp"
 #include "obs/light_time.hpp"
+#include "obs/relativistic_corrections.hpp"
 #include "obs/signal_selection.hpp"
 #include "obs/troposphere.hpp"
 
@@ -33,7 +34,8 @@ using EphemerisTable = std::map<std::string, std::vector<io::NavEphemeris>>;
 struct Candidate {
   std::string sat;
   char system = 'G';
-  const io::NavEphemeris* eph = nullptr;
+  const io::NavEphemeris* eph = nullptr;          // broadcast, or
+  const detail::SatelliteSource* precise = nullptr;  // precise orbits + clocks
   double code_m = 0.0;
   bool ionosphereFree = true;
   bool excluded = false;   // by the screening
@@ -100,22 +102,50 @@ std::optional<frames::Geodetic> nearSurface(const Eigen::Vector3d& r) {
   return g;
 }
 
+obs::LightTimeSolution broadcastLightTime(const Candidate& c, const time::Epoch& t, const Eigen::Vector3d& r) {
+  const auto pos = [&eph = *c.eph](const time::Epoch& te) {
+    const auto p = io::broadcastPosition(eph, te);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  return obs::solveLightTimeEcef(pos, t, r);
+}
+
+// IS-GPS-200 20.3.3.3.3.1 (with the relativistic term); 20.3.3.3.3.2: a single-frequency L1
+// user applies dtsv - TGD, the IF P1/P2 user dtsv as broadcast.
+double broadcastClock(const Candidate& c, const time::Epoch& emission) {
+  const double dts = io::broadcastClock(*c.eph, emission, true);
+  return c.ionosphereFree ? dts : dts - c.eph->tgd_s;
+}
+
+// ITRS position of the satellite at t (availability checked when the candidate was made).
+Eigen::Vector3d preciseItrs(const Candidate& c, const time::Epoch& t) {
+  std::vector<std::optional<Eigen::Vector3d>> r;
+  c.precise->positionsItrs(t, {c.sat}, r);
+  return r.front().value_or(Eigen::Vector3d::Zero());
+}
+
+obs::LightTimeSolution preciseLightTime(const Candidate& c, const time::Epoch& t, const Eigen::Vector3d& r) {
+  return obs::solveLightTimeEcef([&c](const time::Epoch& te) { return preciseItrs(c, te); }, t, r);
+}
+
+// The product's clock (it refers to the IF P1/P2 code) plus the periodic relativistic term
+// (model-reference 5.2, obs/relativistic_corrections.hpp); r.v is the same in ITRS and GCRS,
+// the velocity here a central difference over 1 s.
+double preciseClock(const Candidate& c, const time::Epoch& emission) {
+  const Eigen::Vector3d v = preciseItrs(c, emission + 0.5) - preciseItrs(c, emission - 0.5);
+  return c.precise->clock_s(c.sat, emission).value_or(0.0) +
+         obs::satelliteClockRelativity_s(preciseItrs(c, emission), v);
+}
+
 // O - C of one candidate at the state. The reception instant is the epoch (receiver time)
 // minus the receiver clock of the satellite's system.
 void modelCandidate(const Ctx& ctx, const time::Epoch& tObs, const State& st,
                     const std::optional<frames::Geodetic>& g,
                     const std::optional<Troposphere>& trop, Candidate& c) {
   const double clk = st.clock_m.count(c.system) ? st.clock_m.at(c.system) : 0.0;
-  const io::NavEphemeris& eph = *c.eph;
-  const auto pos = [&eph](const time::Epoch& t) {
-    const auto p = io::broadcastPosition(eph, t);
-    return Eigen::Vector3d(p[0], p[1], p[2]);
-  };
-  const obs::LightTimeSolution lt = obs::solveLightTimeEcef(pos, tObs - clk / kC, st.r);
-  // IS-GPS-200 20.3.3.3.3.1 (with the relativistic term); 20.3.3.3.3.2: a single-frequency L1
-  // user applies dtsv - TGD, the IF P1/P2 user dtsv as broadcast.
-  double dts = io::broadcastClock(eph, lt.emission, true);
-  if (!c.ionosphereFree) dts -= eph.tgd_s;
+  const obs::LightTimeSolution lt = c.precise ? preciseLightTime(c, tObs - clk / kC, st.r)
+                                              : broadcastLightTime(c, tObs - clk / kC, st.r);
+  const double dts = c.precise ? preciseClock(c, lt.emission) : broadcastClock(c, lt.emission);
   double model = lt.range_m + clk - kC * dts;
   c.unit = lt.unitRcvToSat;
   c.inMask = true;
@@ -297,6 +327,7 @@ void solveEpoch(const Ctx& ctx, std::vector<Candidate>& cand, State st, SppEpoch
 EphemerisTable readNavigation(const SppInputs& in, std::optional<KlobucharCoefficients>& klob,
                               SppResult& res) {
   EphemerisTable table;
+  if (in.precise) return table;
   for (const auto& f : in.navigation) {
     const io::RinexNavData nav = io::readRinexNav(f);
     if (!klob) klob = klobucharFromHeader(nav.header);
@@ -308,8 +339,20 @@ EphemerisTable readNavigation(const SppInputs& in, std::optional<KlobucharCoeffi
 }
 
 // The candidates of an epoch: satellites of the selected systems with an ephemeris and a code.
+// A precise orbit and clock at the epoch and 1 s before it (the signal's emission).
+bool preciseAvailable(const detail::SatelliteSource& e, const std::string& sat, const time::Epoch& t) {
+  if (!e.has(sat) || !e.clock_s(sat, t - 0.1) || !e.clock_s(sat, t)) return false;
+  std::vector<std::optional<Eigen::Vector3d>> r;
+  for (const double dt : {0.0, -1.0}) {
+    e.positionsItrs(t + dt, {sat}, r);
+    if (!r.front()) return false;
+  }
+  return true;
+}
+
 std::vector<Candidate> candidates(const SppOptions& opt, const obs::SelectedEpoch& se,
-                                  const EphemerisTable& table, bool haveKlobuchar,
+                                  const EphemerisTable& table, const detail::SatelliteSource* precise,
+                                  bool haveKlobuchar,
                                   std::set<std::string>& noEph, SppResult& res) {
   std::vector<Candidate> out;
   for (const auto& o : se.sats) {
@@ -317,9 +360,12 @@ std::vector<Candidate> candidates(const SppOptions& opt, const obs::SelectedEpoc
       ++res.skipped["system not used"];
       continue;
     }
-    const auto it = table.find(o.sat);
-    const io::NavEphemeris* eph = it == table.end() ? nullptr : io::selectEphemeris(it->second, o.sat, se.epoch);
-    if (!eph) {
+    const io::NavEphemeris* eph = nullptr;
+    if (!precise) {
+      const auto it = table.find(o.sat);
+      eph = it == table.end() ? nullptr : io::selectEphemeris(it->second, o.sat, se.epoch);
+    }
+    if (precise ? !preciseAvailable(*precise, o.sat, se.epoch) : !eph) {
       ++res.skipped["no ephemeris"];
       noEph.insert(o.sat);
       continue;
@@ -328,6 +374,7 @@ std::vector<Candidate> candidates(const SppOptions& opt, const obs::SelectedEpoc
     c.sat = o.sat;
     c.system = o.sat[0];
     c.eph = eph;
+    c.precise = precise;
     const bool p1 = std::isfinite(o.p1_m), p2 = std::isfinite(o.p2_m);
     if (p1 && p2 && opt.ionosphere != "klobuchar") {
       c.code_m = obs::IonosphereFree{o.f1_Hz, o.f2_Hz}.combine(o.p1_m, o.p2_m);
@@ -445,6 +492,78 @@ obs::SignalSelectionOptions sppSignals(const SppOptions& opt) {
   return signals;
 }
 
+// The epochs at multiples of the interval in the GPS week (as the reader's decimation).
+bool onInterval(const SppOptions& opt, const time::Epoch& t) {
+  if (opt.interval_s <= 0) return true;
+  return std::fabs(std::remainder(time::TimeScales::gpsWeek(t).sow, opt.interval_s)) < 1e-3;
+}
+
+// The solution of the station (runSpp after the ephemerides are read).
+SppResult solveStation(const io::RinexObsData& data, const SppInputs& in, const SppOptions& opt,
+                       const time::TimeScales& scales, const EphemerisTable& table,
+                       const std::optional<KlobucharCoefficients>& klob, SppResult res,
+                       const std::function<void(const std::string&)>& say) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  res.station = data.header.markerName;
+  if (data.header.timeScale != time::TimeScale::GPST)
+    res.warnings.push_back(fmt::format("observation epochs in {}, taken as GPST", data.header.timeSystem));
+  res.apriori_m = data.header.approxPosition_m;
+  const bool haveApriori = res.apriori_m.norm() > 6.0e6;
+  const std::vector<obs::SelectedEpoch> sel = obs::selectSignals(data, sppSignals(opt));
+
+  // ARP = marker + ANTENNA: DELTA H/E/N (an east-north-up vector at the station).
+  const Eigen::Vector3d& hen = data.header.antennaDeltaHEN_m;
+  const frames::Geodetic g0 = frames::ecefToGeodetic(haveApriori ? res.apriori_m : Eigen::Vector3d(6378137.0, 0, 0));
+  const Eigen::Vector3d arpOffset = frames::enuToEcef(g0, Eigen::Vector3d(hen(1), hen(2), hen(0)));
+
+  say(fmt::format("{} epochs", sel.size()));
+  std::set<std::string> noEph, withEph;
+  std::map<std::string, double> sum2;
+  double all2 = 0;
+  std::size_t nAll = 0;
+  State last;
+  bool haveLast = false;
+  for (const auto& se : sel) {
+    if (!onInterval(opt, se.epoch)) continue;
+    if (opt.from && se.epoch < *opt.from) continue;
+    if (opt.to && !(se.epoch < *opt.to)) continue;
+    SppEpoch ep;
+    ep.epoch = se.epoch;
+    std::vector<Candidate> cand = candidates(opt, se, table, in.precise, klob.has_value(), noEph, res);
+    for (const auto& c : cand) withEph.insert(c.sat);
+    State st;
+    if (haveLast) st = last;
+    else if (haveApriori) st.r = res.apriori_m + arpOffset;
+    const Ctx ctx{opt, klob, scales.julianDate(se.epoch, time::TimeScale::TT).mjd(),
+                  time::TimeScales::gpsWeek(se.epoch).sow};
+    if (cand.empty()) ep.status = "too few satellites";
+    else solveEpoch(ctx, cand, st, ep);
+    if (ep.solved) {
+      last.r = ep.position_m;
+      last.clock_m.clear();
+      haveLast = true;
+    }
+    ep.position_m -= arpOffset;
+    accumulate(ep, res, sum2, all2, nAll);
+    res.epochs.push_back(std::move(ep));
+  }
+  res.epochsTotal = res.epochs.size();
+  if (res.epochs.empty()) throw Error(in.observations.string() + ": no observation epochs in the window");
+  res.first = res.epochs.front().epoch;
+  res.last = res.epochs.back().epoch;
+  for (const auto& s : noEph)
+    if (!withEph.count(s)) res.satellitesWithoutEphemeris.push_back(s);
+  summarise(res, sum2, all2, nAll);
+  say("static estimate");
+  staticEstimate(opt, res);
+  res.antennaPosition_m = res.position_m + arpOffset;
+  res.geodetic = frames::ecefToGeodetic(res.position_m);
+  if (haveApriori) res.differenceEnu_m = frames::ecefToEnu(res.geodetic, res.position_m - res.apriori_m);
+  for (const auto& w : res.warnings) spdlog::warn("spp: {}", w);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
 }  // namespace
 
 std::optional<KlobucharCoefficients> klobucharFromHeader(const io::RinexNavHeader& header) {
@@ -517,82 +636,36 @@ SppOptions SppOptions::fromConfig(const Config& root) {
   return o;
 }
 
-SppResult runSpp(const SppInputs& in, const SppOptions& opt, const time::TimeScales& scales,
-                 const SppProgress& progress) {
-  const auto wall0 = std::chrono::steady_clock::now();
+SppResult runSpp(const io::RinexObsData& data, const SppInputs& in, const SppOptions& opt,
+                 const time::TimeScales& scales, const SppProgress& progress) {
   const auto say = [&progress](const std::string& s) {
     if (progress) progress(s);
   };
   SppResult res;
   res.ionosphere = opt.ionosphere;
-  say("reading navigation files");
+  if (in.precise && !in.navigation.empty())
+    throw Error("spp: give navigation files or a precise ephemeris, not both");
+  if (in.precise && opt.ionosphere == "klobuchar")
+    throw Error("spp: ionosphere klobuchar needs navigation files (their GPSA/GPSB)");
+  say(in.precise ? "precise orbits and clocks" : "reading navigation files");
   std::optional<KlobucharCoefficients> klob;
   const EphemerisTable table = readNavigation(in, klob, res);
   if (opt.ionosphere == "klobuchar" && !klob)
     throw Error("spp: ionosphere klobuchar but no GPSA/GPSB (ION ALPHA/BETA) in the nav headers");
 
+  return solveStation(data, in, opt, scales, table, klob, std::move(res), say);
+}
+
+SppResult runSpp(const SppInputs& in, const SppOptions& opt, const time::TimeScales& scales,
+                 const SppProgress& progress) {
+  const auto say = [&progress](const std::string& s) {
+    if (progress) progress(s);
+  };
   say("reading " + in.observations.filename().string());
   io::RinexObsOptions ro;
   for (char s : opt.systems) ro.systems.insert(s);
   ro.decimation_s = opt.interval_s;
-  const io::RinexObsData data = io::readRinexObs(in.observations, scales, ro);
-  res.station = data.header.markerName;
-  if (data.header.timeScale != time::TimeScale::GPST)
-    res.warnings.push_back(fmt::format("observation epochs in {}, taken as GPST", data.header.timeSystem));
-  res.apriori_m = data.header.approxPosition_m;
-  const bool haveApriori = res.apriori_m.norm() > 6.0e6;
-  const std::vector<obs::SelectedEpoch> sel = obs::selectSignals(data, sppSignals(opt));
-
-  // ARP = marker + ANTENNA: DELTA H/E/N (an east-north-up vector at the station).
-  const Eigen::Vector3d& hen = data.header.antennaDeltaHEN_m;
-  const frames::Geodetic g0 = frames::ecefToGeodetic(haveApriori ? res.apriori_m : Eigen::Vector3d(6378137.0, 0, 0));
-  const Eigen::Vector3d arpOffset = frames::enuToEcef(g0, Eigen::Vector3d(hen(1), hen(2), hen(0)));
-
-  say(fmt::format("{} epochs", sel.size()));
-  std::set<std::string> noEph, withEph;
-  std::map<std::string, double> sum2;
-  double all2 = 0;
-  std::size_t nAll = 0;
-  State last;
-  bool haveLast = false;
-  for (const auto& se : sel) {
-    if (opt.from && se.epoch < *opt.from) continue;
-    if (opt.to && !(se.epoch < *opt.to)) continue;
-    SppEpoch ep;
-    ep.epoch = se.epoch;
-    std::vector<Candidate> cand = candidates(opt, se, table, klob.has_value(), noEph, res);
-    for (const auto& c : cand) withEph.insert(c.sat);
-    State st;
-    if (haveLast) st = last;
-    else if (haveApriori) st.r = res.apriori_m + arpOffset;
-    const Ctx ctx{opt, klob, scales.julianDate(se.epoch, time::TimeScale::TT).mjd(),
-                  time::TimeScales::gpsWeek(se.epoch).sow};
-    if (cand.empty()) ep.status = "too few satellites";
-    else solveEpoch(ctx, cand, st, ep);
-    if (ep.solved) {
-      last.r = ep.position_m;
-      last.clock_m.clear();
-      haveLast = true;
-    }
-    ep.position_m -= arpOffset;
-    accumulate(ep, res, sum2, all2, nAll);
-    res.epochs.push_back(std::move(ep));
-  }
-  res.epochsTotal = res.epochs.size();
-  if (res.epochs.empty()) throw Error(in.observations.string() + ": no observation epochs in the window");
-  res.first = res.epochs.front().epoch;
-  res.last = res.epochs.back().epoch;
-  for (const auto& s : noEph)
-    if (!withEph.count(s)) res.satellitesWithoutEphemeris.push_back(s);
-  summarise(res, sum2, all2, nAll);
-  say("static estimate");
-  staticEstimate(opt, res);
-  res.antennaPosition_m = res.position_m + arpOffset;
-  res.geodetic = frames::ecefToGeodetic(res.position_m);
-  if (haveApriori) res.differenceEnu_m = frames::ecefToEnu(res.geodetic, res.position_m - res.apriori_m);
-  for (const auto& w : res.warnings) spdlog::warn("spp: {}", w);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return res;
+  return runSpp(io::readRinexObs(in.observations, scales, ro), in, opt, scales, progress);
 }
 
 void writeSppEpochs(const std::filesystem::path& path, const SppResult& r,

@@ -1,5 +1,6 @@
 #pragma once
-// Single point positioning (SPP) from code observations and broadcast ephemerides: the a priori
+// Single point positioning (SPP) from code observations and broadcast ephemerides (or precise
+// orbits and clocks, SppInputs::precise): the a priori
 // of the network POD (paper Table 5: non-fiducial stations are constrained loosely to the
 // single-point solution), the receiver clock a priori and a screen of the data.
 //
@@ -40,6 +41,8 @@
 #include "core/config.hpp"
 #include "frames/geodetic.hpp"
 #include "io/rinex_nav.hpp"
+#include "io/rinex_obs.hpp"
+#include "pod/ppp_model.hpp"
 #include "time/epoch.hpp"
 #include "time/time_scales.hpp"
 
@@ -70,7 +73,10 @@ struct SppOptions {
 
 struct SppInputs {
   std::filesystem::path observations;              // RINEX obs (2/3/4, CRX, .gz)
-  std::vector<std::filesystem::path> navigation;   // RINEX nav files (GPS/QZSS LNAV)
+  std::vector<std::filesystem::path> navigation;   // RINEX nav files (GPS/QZSS LNAV), or
+  // precise orbits and clocks instead (SP3 + CLK, or the network POD's a priori orbits for its
+  // stations without SINEX coordinates; IF code only: no Klobuchar, no TGD).
+  const detail::SatelliteSource* precise = nullptr;
 };
 
 // Klobuchar coefficients (IS-GPS-200 20.3.3.5.1.7): alpha in s, s/semicircle^n; beta in s, ...
@@ -150,6 +156,10 @@ using SppProgress = std::function<void(const std::string& stage)>;
 // Runs the SPP. Throws InputError for bad files (a corrupt nav record: file and line), Error
 // for unusable input (no ephemerides, no epoch solved).
 SppResult runSpp(const SppInputs& inputs, const SppOptions& options,
+                 const time::TimeScales& scales, const SppProgress& progress = {});
+// The same on observations already read (inputs.observations names them in messages only);
+// options.interval_s selects the epochs at its multiples in the GPS week.
+SppResult runSpp(const io::RinexObsData& data, const SppInputs& inputs, const SppOptions& options,
                  const time::TimeScales& scales, const SppProgress& progress = {});
 
 // The per-epoch file: "epoch(GPST) status nsat X Y Z dE dN dU clock_m isb_m pdop excluded".

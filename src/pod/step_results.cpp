@@ -43,8 +43,8 @@ StepKey aprioriKey(const PodInputs& in, const PodOptions& opt) {
 
 StepKey solutionKey(const StepKey& apriori, const std::vector<std::filesystem::path>& files, const PodInputs& in) {
   StepKey k = apriori;
-  k.add("step", "solution").files(files).files(in.antennas).file(in.sinex).file(in.blq);
-  k.configSection("pod", in.configFile).configSection("ppp", in.configFile);
+  k.add("step", "solution").files(files).files(in.antennas).file(in.sinex).file(in.blq).files(in.navigation);
+  k.configSection("pod", in.configFile).configSection("ppp", in.configFile).configSection("spp", in.configFile);
   return k;
 }
 

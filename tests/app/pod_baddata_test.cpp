@@ -5,7 +5,8 @@
 // stream of their own, so the bad files are the clean ones plus the events), one corrupt RINEX
 // file and one station missing from the SINEX. Checked: the corrupt file and the station without
 // SINEX coordinates are reported (the first left out with its file, the second used loose around
-// its RINEX header position), the preprocessing repairs every clock jump and rejects most
+// its single point position with the a priori orbits and clocks, pod.stations_not_in_sinex), the
+// preprocessing repairs every clock jump and rejects most
 // outliers, and the orbits of the bad day stay near those of the clean day: measured
 // (2026-12-21) 7.1 cm median 3D RMS apart (outliers alone 5.0 cm, jumps alone 3 mm: the outliers
 // removed, and 10 stations with float ambiguities leave the orbits weak: 27 cm from the truth).
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <string>
@@ -90,8 +92,8 @@ TEST(CliPod, BadDataGivesTheOrbitsOfTheCleanDay) {
   ASSERT_EQ(pb.status, 0) << pb.out;
   const nlohmann::json jc = readJson(dir / "pod-clean" / "pod.json"), jb = readJson(dir / "pod-bad" / "pod.json");
   // Both bad stations reported: the corrupt file left out with its name; the station without
-  // SINEX coordinates used loose around its header position (truth + 0.5 m per axis) and named
-  // in its warnings.
+  // SINEX coordinates used loose around its SPP position (the a priori orbits of the day before,
+  // their clocks carried on by a line: metres) and named in its warnings.
   int used = 0;
   bool corruptSeen = false, noSinexSeen = false;
   for (const auto& s : jb["stations"]) {
@@ -105,8 +107,10 @@ TEST(CliPod, BadDataGivesTheOrbitsOfTheCleanDay) {
     ++used;
     if (s["station"] == kNoSinex) {
       noSinexSeen = true;
-      EXPECT_EQ(s["apriori_source"], "rinex header");
+      EXPECT_EQ(s["apriori_source"], "spp");
       EXPECT_FALSE(s["fiducial"].get<bool>());
+      const auto& d = s["difference_to_apriori_m"];
+      EXPECT_LT(std::hypot(d["east"].get<double>(), d["north"].get<double>(), d["up"].get<double>()), 5.0) << d;
       bool warned = false;
       for (const auto& w : s["warnings"]) warned = warned || w.get<std::string>().find("not in") != std::string::npos;
       EXPECT_TRUE(warned) << s["warnings"];

@@ -21,6 +21,8 @@
 
 #include "core/error.hpp"
 #include "frames/geodetic.hpp"
+#include "obs/precise_ephemeris.hpp"
+#include "pod/ppp_model.hpp"
 #include "io/text_source.hpp"
 #include "support/test_data.hpp"
 #include "support/text_edit.hpp"
@@ -133,6 +135,39 @@ TEST(Spp, EsbcGpsQzss) {
   EXPECT_LT(std::abs(d.z()), 2.0) << "U " << d.z();
   const Eigen::Vector3d dr = enuOf(r, r.antennaPosition_m - kRtklibGpsQzss7);
   EXPECT_LT(dr.norm(), 0.5) << "vs RTKLIB E " << dr.x() << " N " << dr.y() << " U " << dr.z();
+}
+
+// With CODE's precise orbits and 5 min clocks instead of the broadcast ephemerides (the network
+// POD's stations without SINEX coordinates do this with its a priori orbits): the static
+// position must be as close to the PPP marker (measured 2026-12-22, 300 s, GPS: 0.37 m 3D, 287
+// of 288 epochs, scatter E/N/U 0.37 / 0.63 / 1.14 m against 0.49 / 1.02 / 1.45 m broadcast).
+// A missing relativistic term (13.7 m amplitude) or a clock sign error would put it metres off.
+TEST(Spp, PreciseOrbitsAndClocksOfCode) {
+  MICHI_REQUIRE_SPP_DATA();
+  constexpr const char* kCod = "sp3/2020_176-177/COD0MGXFIN_20201770000_01D_05M_ORB.SP3";
+  MICHI_REQUIRE_DATA(kCod);
+  const auto& scales = *test::realTimeScales();
+  const obs::PreciseEphemeris eph({test::dataFile(kCod)}, {}, scales);
+  const detail::PreciseSatelliteSource source(eph);
+  SppInputs in;
+  in.observations = test::dataFile(kObs);
+  in.precise = &source;
+  SppOptions o = options("G", 10.0);
+  o.interval_s = 300.0;
+  const SppResult r = runSpp(in, o, scales);
+  EXPECT_EQ(r.epochsTotal, 288u);
+  EXPECT_GE(r.epochsSolved, 286u);
+  EXPECT_LT((r.position_m - kPpp).norm(), 0.8);
+  EXPECT_LT(r.scatterEnu_m.x(), 0.6);
+  EXPECT_LT(r.scatterEnu_m.z(), 1.6);
+  EXPECT_EQ(r.singleFrequencyObservations, 0u);
+  // The same observations with the broadcast ephemerides: a second solution within a metre.
+  const SppResult b = runSpp(inputs(), o, scales);
+  EXPECT_LT((r.position_m - b.position_m).norm(), 1.0);
+  // Both kinds of ephemeris at once is refused.
+  SppInputs both = inputs();
+  both.precise = &source;
+  EXPECT_THROW(runSpp(both, o, scales), Error);
 }
 
 TEST(Spp, KlobucharSingleFrequency) {
