@@ -214,6 +214,10 @@ pod:
   # UT1-UTC and the nutation stay a priori: the orbits take them up). Products: the SP3 in the
   # ITRF of the estimated EOP and the IGS ERP file.
   estimate_eop: true
+  # The pole held continuous with the previous day's solution (michi pod --previous DIR with
+  # its pod.json; a campaign gives it) at the day's 00:00: sigma in mas per component (0: off).
+  # Both days must use the same a priori EOP series.
+  eop_continuity_sigma_mas: 0.0
   # Station datum over the stations with SINEX coordinates: nnr (no-net-rotation; the origin
   # from the orbit dynamics), nnt+nnr (minimum constraints, as IGS analysis centres), or
   # fiducial (constrained to their SINEX values). The origin from the dynamics of a sparse

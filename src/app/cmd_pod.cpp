@@ -7,10 +7,12 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/epoch_arg.hpp"
 #include "report/beta_angle.hpp"
 #include "app/table.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "io/text_source.hpp"
 #include "app/pod_overlap.hpp"
 #include "pod/network_pod.hpp"
 #include "report/clock_comparison.hpp"
@@ -100,6 +102,42 @@ std::vector<std::string> splitList(const std::string& s) {
   return v;
 }
 
+// The EOP solution of the previous day's run (--previous DIR with its pod.json), for the pole
+// continuity (pod.eop_continuity_sigma_mas); none for SP3 files, a folder without pod.json or
+// a pod.json of an older michi without eop.reference (warned).
+std::optional<pod::EopCorrection> previousEop(const std::vector<std::string>& previous,
+                                              const time::TimeScales& scales) {
+  if (previous.size() != 1 || !std::filesystem::is_directory(previous.front())) return std::nullopt;
+  const std::filesystem::path f = std::filesystem::path(previous.front()) / "pod.json";
+  if (!std::filesystem::exists(f)) return std::nullopt;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(io::readFileBytes(f));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(f.string(), 0, std::string("not a pod.json: ") + e.what());
+  }
+  const auto it = j.find("eop");
+  if (it == j.end() || !it->value("estimated", false)) return std::nullopt;
+  if (!it->contains("reference")) {
+    spdlog::warn("{}: no eop.reference (an older michi): no EOP continuity with it", f.string());
+    return std::nullopt;
+  }
+  try {
+    pod::EopCorrection e;
+    e.estimated = true;
+    e.reference = EpochArg{it->at("reference").get<std::string>(), "gpst"}.epoch(scales);
+    const auto& c = it->at("corrections");
+    e.xp_mas = c.at("xp_mas").get<double>();
+    e.yp_mas = c.at("yp_mas").get<double>();
+    e.xpRate_masPerDay = c.at("xp_rate_mas_per_day").get<double>();
+    e.ypRate_masPerDay = c.at("yp_rate_mas_per_day").get<double>();
+    e.lod_msPerDay = c.at("lod_ms_per_day").get<double>();
+    return e;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(f.string(), 0, std::string("eop: expected reference and corrections: ") + e.what());
+  }
+}
+
 nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) {
   nlohmann::json j;
   j["day"] = r.day;
@@ -122,6 +160,7 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
   if (!r.arcSp3File.empty()) j["products"]["arc_orbits"] = r.arcSp3File.string();
   const auto& e = r.eop;
   j["eop"] = {{"estimated", e.estimated},
+              {"reference", scales.iso(e.reference, time::TimeScale::GPST, 3)},
               {"corrections", {{"xp_mas", e.xp_mas}, {"yp_mas", e.yp_mas},
                                {"xp_rate_mas_per_day", e.xpRate_masPerDay},
                                {"yp_rate_mas_per_day", e.ypRate_masPerDay},
@@ -130,6 +169,11 @@ nlohmann::json podJson(const pod::PodResult& r, const time::TimeScales& scales) 
                           {"xp_rate_mas_per_day", e.xpRateSigma_masPerDay},
                           {"yp_rate_mas_per_day", e.ypRateSigma_masPerDay},
                           {"lod_ms_per_day", e.lodSigma_msPerDay}}}};
+  if (r.eopJoin)  // the continuity condition with the previous day, and how the day met it
+    j["eop"]["join"] = {{"at", scales.iso(r.eopJoin->at, time::TimeScale::GPST, 0)},
+                        {"sigma_mas", r.eopJoin->sigma_mas},
+                        {"previous_xp_mas", r.eopJoin->xp_mas}, {"previous_yp_mas", r.eopJoin->yp_mas},
+                        {"xp_mas", e.xpAt_mas(r.eopJoin->at)}, {"yp_mas", e.ypAt_mas(r.eopJoin->at)}};
   j["ambiguities"] = ambiguityJson(r.ambiguity);
   j["steps"] = nlohmann::json::array();
   for (const auto& s : r.steps)
@@ -424,6 +468,7 @@ void addPodCommand(CLI::App& app, Context& ctx) {
     in.out = a->out;
     in.configFile = ctx.configFile();
     const auto& scales = ctx.timeScales();
+    in.previousEop = previousEop(a->previous, scales);
     int year = 0, doy = 0;
     if (std::sscanf(a->day.c_str(), "%d-%d", &year, &doy) != 2) throw Error("--day: expected YYYY-DDD");
     const time::Epoch t0 = scales.fromYearDoy(year, doy, 0.0, time::TimeScale::GPST);

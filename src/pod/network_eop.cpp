@@ -71,6 +71,15 @@ io::IgsErpFile erpProduct(const EopCorrection& eop, const force::EnvironmentProv
   return f;
 }
 
+EopJoin EopJoin::of(const EopCorrection& previous, const time::Epoch& at, double sigma_mas) {
+  EopJoin j;
+  j.at = at;
+  j.xp_mas = previous.xpAt_mas(at);
+  j.yp_mas = previous.ypAt_mas(at);
+  j.sigma_mas = sigma_mas;
+  return j;
+}
+
 namespace detail {
 
 namespace {
@@ -80,7 +89,8 @@ namespace {
 // linearisation sees the corrected EOP.
 class EarthOrientation final : public Parametrization {
  public:
-  EarthOrientation(std::vector<NetworkStation>& s, EopCorrection& eop) : st_(s), eop_(eop) {
+  EarthOrientation(std::vector<NetworkStation>& s, EopCorrection& eop, std::optional<EopJoin> join)
+      : st_(s), eop_(eop), join_(std::move(join)) {
     eop_.estimated = true;
   }
   const char* name() const override { return "earth orientation"; }
@@ -97,6 +107,17 @@ class EarthOrientation final : public Parametrization {
       gi.push_back(i0_ + j);
       gv.push_back(row(j));
     }
+  }
+  // The join with the previous day: x(at) = x_prev(at) for x_p and y_p, one row each on the
+  // offset and the rate (the correction at `at` is offset + rate (at - reference)).
+  void constrain(estim::SparseNormalEquations& ne) const override {
+    if (!join_ || !(join_->sigma_mas > 0)) return;
+    const double dt_day = (join_->at - eop_.reference) / 86400.0;
+    const double p = 1.0 / (join_->sigma_mas * join_->sigma_mas);
+    const double values[] = {1.0, dt_day};
+    const int xp[] = {i0_, i0_ + 2}, yp[] = {i0_ + 1, i0_ + 3};
+    ne.add(xp, values, join_->xp_mas - eop_.xpAt_mas(join_->at), p);
+    ne.add(yp, values, join_->yp_mas - eop_.ypAt_mas(join_->at), p);
   }
   double update(const Eigen::VectorXd& dx) override {
     EopCorrection step;
@@ -135,14 +156,15 @@ class EarthOrientation final : public Parametrization {
  private:
   std::vector<NetworkStation>& st_;
   EopCorrection& eop_;
+  std::optional<EopJoin> join_;
   int i0_ = 0;
 };
 
 }  // namespace
 
 std::unique_ptr<Parametrization> makeEarthOrientation(std::vector<NetworkStation>& stations,
-                                                      EopCorrection& eop) {
-  return std::make_unique<EarthOrientation>(stations, eop);
+                                                      EopCorrection& eop, std::optional<EopJoin> join) {
+  return std::make_unique<EarthOrientation>(stations, eop, std::move(join));
 }
 
 }  // namespace detail

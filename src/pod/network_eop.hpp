@@ -19,6 +19,7 @@
 // Units of the parameters: mas, mas/day, ms/day (well scaled against metres).
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 #include "force/environment.hpp"
@@ -42,6 +43,9 @@ struct EopCorrection {
   // The same for the five parameters' unit corrections: columns d/dx_p, d/dy_p (per mas),
   // d/dx_p rate, d/dy_p rate (per mas/day), d/dLOD (per ms/day).
   Eigen::Matrix<double, 3, 5> shiftPartials(const Eigen::Vector3d& r, const time::Epoch& t) const;
+  // The pole corrections at t (mas): offset + rate (t - reference).
+  double xpAt_mas(const time::Epoch& t) const { return xp_mas + xpRate_masPerDay * ((t - reference) / 86400.0); }
+  double ypAt_mas(const time::Epoch& t) const { return yp_mas + ypRate_masPerDay * ((t - reference) / 86400.0); }
   // UT1 - UTC correction at t (s): -LOD (t - reference).
   double dut1_s(const time::Epoch& t) const;
   // An ITRS position of the a priori EOP (a satellite's, from its GCRS orbit) in the ITRS of
@@ -49,6 +53,20 @@ struct EopCorrection {
   Eigen::Vector3d correctItrs(const Eigen::Vector3d& r, const time::Epoch& t) const {
     return r - terrestrialShift(r, t);
   }
+};
+
+// Continuity of the pole with the previous day's solution (pod.eop_continuity_sigma_mas): at
+// `at` (the day's 00:00, where the two days' arcs meet) the pole correction of this day, offset
+// + rate, is held to the previous day's (its offset + rate carried to `at`) with sigma_mas per
+// component, as a multi-day solution gives one continuous piecewise-linear pole (CODE's 3-day
+// combinations). Both days must use the same a priori EOP series (the corrections are
+// compared). UT1 is not estimated (pod/network_eop.hpp above), so LOD is left free.
+struct EopJoin {
+  time::Epoch at;
+  double xp_mas = 0.0, yp_mas = 0.0;  // the previous day's pole correction at `at`
+  double sigma_mas = 0.0;
+  // The previous day's solution carried to at.
+  static EopJoin of(const EopCorrection& previous, const time::Epoch& at, double sigma_mas);
 };
 
 // The IGS ERP product (version 2, IGS layout): one record at the reference epoch, the a

@@ -415,7 +415,7 @@ NetworkNormals::NetworkNormals(const PodOptions& options, std::vector<NetworkSta
   families_.push_back(std::make_unique<StationBiases>(stations_));
   families_.push_back(std::make_unique<Orbits>(options_, stations_, orbits_));
   eop_.reference = orbits_.grid().at(orbits_.grid().count / 2);
-  if (options_.estimateEop) families_.push_back(makeEarthOrientation(stations_, eop_));
+  if (options_.estimateEop) families_.push_back(makeEarthOrientation(stations_, eop_, options_.eopJoin));
 }
 
 NetworkNormals::~NetworkNormals() = default;

@@ -76,8 +76,9 @@ class Parametrization {
 };
 
 // The EOP family (pod/network_eop.cpp): corrections accumulate in eop.
+// join: the continuity condition with the previous day, if any.
 std::unique_ptr<Parametrization> makeEarthOrientation(std::vector<NetworkStation>& stations,
-                                                      EopCorrection& eop);
+                                                      EopCorrection& eop, std::optional<EopJoin> join);
 
 struct NetworkSolveStats {
   double sigma0 = 0.0;

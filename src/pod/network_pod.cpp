@@ -464,6 +464,9 @@ PodOptions PodOptions::fromConfig(const Config& root) {
     throw Error(fmt::format("pod.long_arc_h {} / pod.long_arc_sigma_m {}: expected 0 <= hours <= 36 and sigma > 0",
                             o.longArc_h, o.longArcSigma_m));
   o.estimateEop = p.getBool("estimate_eop");
+  o.eopContinuitySigma_mas = p.getDouble("eop_continuity_sigma_mas");
+  if (o.eopContinuitySigma_mas < 0)
+    throw Error(fmt::format("pod.eop_continuity_sigma_mas {}: expected >= 0 (0: off)", o.eopContinuitySigma_mas));
   o.datum = p.getChoice("datum", {"nnr", "nnt+nnr", "fiducial"});
   o.datumSigma_m = p.getDouble("datum_sigma_m");
   o.looseSigma_m = p.getDouble("loose_sigma_m");
@@ -522,6 +525,8 @@ PodResult runPod(const PodInputs& in, const PodOptions& opt, const Config& confi
   o.station.from = arc.start;
   o.station.to = arc.end;
   o.station.preprocessWindowOnly = false;
+  if (in.previousEop && in.previousEop->estimated && o.estimateEop && o.eopContinuitySigma_mas > 0)
+    res.eopJoin = o.eopJoin = EopJoin::of(*in.previousEop, dayStart, o.eopContinuitySigma_mas);
   orbit::PropagationOptions prop;
   prop.rtol = config.section("fit").getDouble("rtol");
   NetworkOrbits orbits(grid, env, prop);

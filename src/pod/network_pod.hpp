@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,11 @@ struct PodOptions {
   double longArc_h = 0.0;
   double longArcSigma_m = 0.02;
   bool estimateEop = true;        // pole, pole rates, LOD (pod/network_eop.hpp)
+  // The pole held continuous with the previous day's solution at 00:00 with this sigma (mas;
+  // 0: off; pod.eop_continuity_sigma_mas), where PodInputs::previousEop is given; the run sets
+  // eopJoin from it.
+  double eopContinuitySigma_mas = 0.0;
+  std::optional<EopJoin> eopJoin;
   std::string datum = "nnr";      // "nnr", "nnt+nnr" (minimum constraints) or "fiducial"
   double datumSigma_m = 0.001;    // NNT/NNR condition, or each fiducial coordinate
   double looseSigma_m = 10.0;     // other coordinates
@@ -105,6 +111,8 @@ struct PodInputs {
   std::vector<std::string> satellites;               // empty: every GPS (+QZSS) satellite
   std::filesystem::path out;                         // products go to out/products
   std::filesystem::path configFile;                  // the user configuration (step keys)
+  std::optional<EopCorrection> previousEop;          // the previous day's EOP solution (its
+                                                     // pod.json), for pod.eop_continuity_sigma_mas
 };
 
 struct PodStep {
@@ -184,6 +192,7 @@ struct PodResult {
   io::Sp3Data arcOrbits;             // the whole arc (= orbits for a 24 h arc), for overlaps
   io::RinexClockData clocks;         // satellites and stations
   EopCorrection eop;                 // estimated corrections to the a priori EOP
+  std::optional<EopJoin> eopJoin;    // the continuity condition applied, if any
   std::filesystem::path erpFile;
   std::filesystem::path sp3File, clockFile, sinexFile, jsonFile;
   std::filesystem::path biasFile;   // satellite OSBs (pod.ambiguities: fixed), else empty

@@ -1,5 +1,7 @@
 #include "pod/step_results.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 
@@ -45,6 +47,10 @@ StepKey solutionKey(const StepKey& apriori, const std::vector<std::filesystem::p
   StepKey k = apriori;
   k.add("step", "solution").files(files).files(in.antennas).file(in.sinex).file(in.blq).files(in.navigation);
   k.configSection("pod", in.configFile).configSection("ppp", in.configFile).configSection("spp", in.configFile);
+  if (in.previousEop)  // the continuity condition's values (used when pod.eop_continuity_sigma_mas > 0)
+    k.add("previous_eop", fmt::format("{:.17g} {:.17g} {:.17g} {:.17g} {:.17g}", in.previousEop->reference.taiSeconds(),
+                                      in.previousEop->xp_mas, in.previousEop->yp_mas,
+                                      in.previousEop->xpRate_masPerDay, in.previousEop->ypRate_masPerDay));
   return k;
 }
 

@@ -3,7 +3,7 @@
 // (x_p + 10 mas, y_p - 7 mas, LOD + 0.5 ms/day: 31 / 22 / 23 cm at the surface, written as
 // an IGS ERP file): the estimated
 // corrections must give the error back, within their formal sigmas, and the orbits must match
-// the truth as well as with the right EOP.
+// the truth as well as with the right EOP. Then the pole continuity with a previous day.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -109,6 +109,42 @@ TEST(CliPod, EstimatedEopGivesTheAprioriErrorBack) {
   // Orbits in the ITRF of the estimated EOP: as close to the truth as the test of the right EOP
   // (CliPod.SimulatedNetworkAgainstTruth: < 20 cm median).
   EXPECT_LT(j["validation"]["orbits"]["per_system"]["GPS"]["median_rms_3d_m"].get<double>(), 0.20);
+  EXPECT_EQ(e["reference"], "2016-02-13T12:00:00.000");  // the middle of the 24 h arc
+  EXPECT_FALSE(e.contains("join"));
+
+  // The pole continuity (pod.eop_continuity_sigma_mas): a previous day whose pole correction,
+  // carried to 00:00 of this day, is x_p -8, y_p +9 mas (2 mas from the truth's -10 / +7), held
+  // with 0.01 mas: the day's pole at 00:00 must take those values, whatever its data say.
+  // (--previous also reports the overlap with the previous products: the first run's stand in.)
+  std::filesystem::create_directories(dir / "prev");
+  std::filesystem::copy(dir / "pod" / "products", dir / "prev" / "products", std::filesystem::copy_options::recursive);
+  {
+    nlohmann::json prev;
+    prev["eop"] = {{"estimated", true}, {"reference", "2016-02-12T12:00:00.000"},
+                   {"corrections", {{"xp_mas", -8.5}, {"yp_mas", 9.2}, {"xp_rate_mas_per_day", 1.0},
+                                    {"yp_rate_mas_per_day", -0.4}, {"lod_ms_per_day", -0.5}}}};
+    std::ofstream(dir / "prev" / "pod.json") << prev.dump(2);
+    std::ofstream c(dir / "join.yaml");
+    c << "data:\n  eop: " << (dir / "wrong.erp").string() << "\npod:\n  eop_continuity_sigma_mas: 0.01\n";
+  }
+  const auto joined = michi::test::runMichi(
+      "pod --day 2016-044 --obs " + (dir / "sim" / "obs").string() + " --apriori " + data(kPrev) +
+      " --stations " + data(kSinex) + " --systems G --previous " + (dir / "prev").string() +
+      " --config " + (dir / "join.yaml").string() + " --out " + (dir / "pod-join").string());
+  ASSERT_EQ(joined.status, 0) << joined.out;
+  std::ifstream inJ(dir / "pod-join" / "pod.json");
+  const nlohmann::json jj = nlohmann::json::parse(inJ);
+  ASSERT_TRUE(jj["eop"].contains("join")) << jj["eop"];
+  const auto& join = jj["eop"]["join"];
+  EXPECT_EQ(join["at"], "2016-02-13T00:00:00");
+  EXPECT_NEAR(join["previous_xp_mas"].get<double>(), -8.0, 1e-9);
+  EXPECT_NEAR(join["previous_yp_mas"].get<double>(), 9.0, 1e-9);
+  EXPECT_NEAR(join["xp_mas"].get<double>(), -8.0, 0.05);
+  EXPECT_NEAR(join["yp_mas"].get<double>(), 9.0, 0.05);
+  // ... and the same from the day's corrections (offset + rate x -0.5 day).
+  const auto& cj = jj["eop"]["corrections"];
+  EXPECT_NEAR(cj["xp_mas"].get<double>() - 0.5 * cj["xp_rate_mas_per_day"].get<double>(), -8.0, 0.05);
+  EXPECT_NEAR(cj["yp_mas"].get<double>() - 0.5 * cj["yp_rate_mas_per_day"].get<double>(), 9.0, 0.05);
 }
 
 // Empirical accelerations (dynamics.empirical_interval_h: 12, paper Table 5): two 12 h pieces
