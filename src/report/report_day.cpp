@@ -38,6 +38,25 @@ std::string counts(const json& c) {
   return s;
 }
 
+// The estimated pole, rates and LOD with their sigmas, and the join with the previous day.
+std::string eopText(const json& e) {
+  if (!e.value("estimated", false)) return "not estimated";
+  const json& c = objectAt(e, "corrections");
+  const json& s = objectAt(e, "sigmas");
+  const auto pm = [&](const char* k, int digits) {
+    return fixed(number(c, k), digits) + " +- " + fixed(number(s, k), digits);
+  };
+  std::string t = fmt::format("xp {} mas, yp {} mas, rates {} / {} mas/day, LOD {} ms/day at {}", pm("xp_mas", 3),
+                              pm("yp_mas", 3), pm("xp_rate_mas_per_day", 3), pm("yp_rate_mas_per_day", 3),
+                              pm("lod_ms_per_day", 4), text(e, "reference"));
+  const json& j = objectAt(e, "join");
+  if (!j.empty())
+    t += fmt::format("; joined to the previous day at {} (sigma {} mas): xp {} / {}, yp {} / {} mas (previous / this day)",
+                     text(j, "at"), fixed(number(j, "sigma_mas"), 3), fixed(number(j, "previous_xp_mas"), 3),
+                     fixed(number(j, "xp_mas"), 3), fixed(number(j, "previous_yp_mas"), 3), fixed(number(j, "yp_mas"), 3));
+  return t;
+}
+
 void summary(HtmlPage& page, const json& d) {
   page.heading("Summary");
   const auto cm = [](std::optional<double> v) { return v ? fixed(*v * 100, 2) + " cm" : ""; };
@@ -62,6 +81,7 @@ void summary(HtmlPage& page, const json& d) {
                                                               100 * *number(amb, "wide_lane_fixed_fraction"),
                                                               100 * number(amb, "narrow_lane_fixed_fraction").value_or(0))
                                                 : "")},
+      {"EOP corrections", eopText(objectAt(d, "eop"))},
       {"warnings", std::to_string(arrayAt(d, "warnings").size())}};
   page.table({"item", "value"}, rows, "The day at a glance (pod.json)");
   std::vector<std::vector<std::string>> steps;
@@ -99,7 +119,7 @@ void stations(HtmlPage& page, const json& d) {
     }
     const json& dd = objectAt(s, "difference_to_apriori_m");
     const auto mm = [](std::optional<double> v) { return v ? fixed(*v * 1000, 1) : ""; };
-    rows.push_back({text(s, "station"), u ? "yes" : "no", text(s, "fiducial"), mm(number(s, "phase_rms_m")),
+    rows.push_back({text(s, "station"), u ? "yes" : "no", text(s, "fiducial"), text(s, "apriori_source"), mm(number(s, "phase_rms_m")),
                     fixed(number(s, "code_rms_m"), 3), text(s, "kept_phase"), mm(number(dd, "east")), mm(number(dd, "north")),
                     mm(number(dd, "up")), u ? fmt::format("{} warning(s)", arrayAt(s, "warnings").size()) : text(s, "reason")});
   }
@@ -108,7 +128,7 @@ void stations(HtmlPage& page, const json& d) {
     page.figure(svgMap("Stations coloured by phase residual RMS", "phase RMS (mm)", pts),
                 "Station map (plain longitude/latitude grid, no coastlines). Filled circles: used, colour = phase RMS; "
                 "crosses: left out (reason in the table).");
-  page.table({"station", "used", "fiducial", "phase RMS (mm)", "code RMS (m)", "phase obs.", "dE (mm)", "dN (mm)", "dU (mm)",
+  page.table({"station", "used", "fiducial", "a priori", "phase RMS (mm)", "code RMS (m)", "phase obs.", "dE (mm)", "dN (mm)", "dU (mm)",
               "reason / notes"},
              rows, "Stations: used and left out (dE/dN/dU: estimate - a priori)");
 }

@@ -104,6 +104,25 @@ TEST(QualityReport, DayPageShowsTheLongArc) {
   EXPECT_NE(html.find("<td>2.1</td>"), std::string::npos);  // 0.0207 m
 }
 
+TEST(QualityReport, DayPageShowsTheEopAndTheStationsApriori) {
+  TempDir t;
+  nlohmann::json j = podJson();
+  j["eop"] = {{"estimated", true}, {"reference", "2019-04-09T12:00:00.000"},
+              {"corrections", {{"xp_mas", 0.038}, {"yp_mas", 0.062}, {"xp_rate_mas_per_day", 0.019},
+                               {"yp_rate_mas_per_day", -0.067}, {"lod_ms_per_day", 0.0047}}},
+              {"sigmas", {{"xp_mas", 0.007}, {"yp_mas", 0.007}, {"xp_rate_mas_per_day", 0.017},
+                          {"yp_rate_mas_per_day", 0.022}, {"lod_ms_per_day", 0.0013}}},
+              {"join", {{"at", "2019-04-09T00:00:00"}, {"sigma_mas", 0.02}, {"previous_xp_mas", 0.044},
+                        {"previous_yp_mas", -0.174}, {"xp_mas", 0.029}, {"yp_mas", 0.096}}}};
+  j["stations"][0]["apriori_source"] = "spp";
+  write(t.path / "pod.json", j.dump());
+  const std::string html = dayReport(t.path, {}).html();
+  EXPECT_NE(html.find("xp 0.038 +- 0.007 mas, yp 0.062 +- 0.007 mas"), std::string::npos);
+  EXPECT_NE(html.find("joined to the previous day at 2019-04-09T00:00:00 (sigma 0.020 mas)"), std::string::npos);
+  EXPECT_NE(html.find("<th scope=\"col\">a priori</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td>spp</td>"), std::string::npos);
+}
+
 TEST(QualityReport, MissingAndMalformedInputsAreNamed) {
   TempDir t;
   // Absent pod.json: the page renders, naming it.
