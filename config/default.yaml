@@ -92,6 +92,10 @@ fit:
   # pseudo-observation parameter = a priori value. First match wins. michi fit --constrain.
   # E.g. the seed paper's GPS ECOM9 ["ECOM.*=3e-10"], QZSS optics ["PCGT.*=0.1"].
   parameter_sigmas: []
+  # Estimate corrections to the a priori pole, its rates and LOD, common to every satellite of an
+  # arc, with the orbits (michi fit --estimate-eop): the SP3's own Earth orientation. An
+  # analysis centre's orbits are in the ITRF of its own EOP, 0.05-0.2 mas from the IERS series.
+  estimate_eop: false
   # Integrator (CVODE Adams) relative tolerance.
   rtol: 5.0e-15
 

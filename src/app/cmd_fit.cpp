@@ -30,6 +30,7 @@ struct FitArgs {
   std::string sp3ArcOut;  // the fitted orbits over the whole arc (30 h: 21:00 of d-1 to 03:00 of d+1)
   bool overlaps = false;
   bool constRadial = false;
+  bool estimateEop = false;
   std::vector<std::string> estimate;   // --estimate: replaces dynamics.estimate
   std::vector<std::string> constrain;  // --constrain: before fit.parameter_sigmas (first wins)
 };
@@ -227,6 +228,9 @@ void addFitCommand(CLI::App& app, Context& ctx) {
   cmd->add_flag("--const-radial", a->constRadial,
                 "Estimate one constant radial acceleration per satellite and arc (CONST.R.0; "
                 "dynamics.constant_radial)");
+  cmd->add_flag("--estimate-eop", a->estimateEop,
+                "Estimate the pole, its rates and LOD of the SP3's own frame with the orbits, common to "
+                "the satellites of an arc (fit.estimate_eop)");
   cmd->add_option("--json", a->json, "Write every figure as JSON to this file");
   cmd->add_flag("--overlaps", a->overlaps, "Orbit overlaps of consecutive 30 h arcs (day d vs d+1, 21:00-03:00)");
   cmd->add_option("--beta-report", a->betaReport,
@@ -261,6 +265,7 @@ void addFitCommand(CLI::App& app, Context& ctx) {
     req.arc_h = a->arc.empty() ? config.section("fit").getDouble("arc_h") : hours(a->arc, "--arc");
     if (req.arc_h != 24.0 && req.arc_h != 30.0) throw Error("--arc: expected 24h or 30h");
     req.fit = pod::OrbitFitOptions::fromConfig(config);
+    req.estimateEop = a->estimateEop || config.section("fit").getBool("estimate_eop");
     if (!a->constrain.empty()) {
       auto c = pod::parseParameterSigmas(a->constrain);
       c.insert(c.end(), req.fit.parameterSigmas.begin(), req.fit.parameterSigmas.end());
@@ -278,6 +283,13 @@ void addFitCommand(CLI::App& app, Context& ctx) {
                                      spdlog::info("[{}/{}] fitted {}", done, total, what);
                                    });
     printTable(arcs);
+    for (const auto& arc : arcs)
+      if (arc.eop.estimated)
+        std::cout << fmt::format("{}: EOP of the SP3 frame (corrections to the a priori at {}, {} passes): "
+                                 "xp {:+.3f} mas, yp {:+.3f} mas, rates {:+.3f} / {:+.3f} mas/day, LOD {:+.4f} ms/day\n",
+                                 arc.dayLabel, scales.iso(arc.eop.reference, time::TimeScale::GPST, 0), arc.eopPasses,
+                                 arc.eop.xp_mas, arc.eop.yp_mas, arc.eop.xpRate_masPerDay, arc.eop.ypRate_masPerDay,
+                                 arc.eop.lod_msPerDay);
     std::vector<pod::Overlap> overlaps;
     if (a->overlaps) {
       if (req.arc_h <= 24.0) throw Error("--overlaps needs arcs longer than a day: --arc 30h");
@@ -294,6 +306,13 @@ void addFitCommand(CLI::App& app, Context& ctx) {
       j["satellites"] = nlohmann::json::array();
       for (const auto& arc : arcs)
         for (const auto& r : arc.satellites) j["satellites"].push_back(resultJson(arc, r));
+      j["eop"] = nlohmann::json::array();
+      for (const auto& arc : arcs)
+        if (arc.eop.estimated)
+          j["eop"].push_back({{"day", arc.dayLabel}, {"reference", scales.iso(arc.eop.reference, time::TimeScale::GPST, 0)},
+                              {"passes", arc.eopPasses}, {"xp_mas", arc.eop.xp_mas}, {"yp_mas", arc.eop.yp_mas},
+                              {"xp_rate_mas_per_day", arc.eop.xpRate_masPerDay},
+                              {"yp_rate_mas_per_day", arc.eop.ypRate_masPerDay}, {"lod_ms_per_day", arc.eop.lod_msPerDay}});
       j["arc_h"] = req.arc_h;
       j["srp"] = req.srp.empty() ? dynOptions.srp : req.srp;
       writeFileAtomically(a->json, j.dump(2) + "\n");

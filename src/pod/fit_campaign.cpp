@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/error.hpp"
@@ -22,6 +25,110 @@ std::vector<std::string> satellitesOf(const io::Sp3Data& file, const std::vector
   }
   return out;
 }
+
+// One satellite of the arc; its problems end up in skipReason and flags.
+OrbitFitResult fitOne(const std::string& sat, const PreciseOrbits& orbits, const ArcFit& arc,
+                      const DynamicsFactory& dynamics, const force::EnvironmentProvider& environment,
+                      const FitRequest& request) {
+  OrbitFitResult r;
+  r.sat = sat;
+  const auto it = orbits.samples.find(sat);
+  try {
+    SatelliteDynamics dyn = dynamics.make(sat, arc.start, arc.end, request.srp);
+    r = fitOrbit(sat, it == orbits.samples.end() ? std::vector<OrbitSample>{} : it->second, dyn,
+                 environment, arc.start, arc.end, request.fit);
+  } catch (const Error& e) {
+    r.skipReason = e.what();
+  }
+  if (auto m = orbits.manoeuvres.find(sat); m != orbits.manoeuvres.end())
+    r.flags.push_back(fmt::format("manoeuvre: {} epochs flagged in the SP3 dropped", m->second));
+  if (auto m = orbits.missing.find(sat); m != orbits.missing.end() && m->second > 0)
+    r.flags.push_back(fmt::format("missing data: {} epochs without a position", m->second));
+  return r;
+}
+
+constexpr int kMaxEopPasses = 8;
+
+// The SP3 positions in the frame of an EOP correction (pod/network_eop.hpp): a position of the
+// SP3 (the corrected ITRS) is r + shift(r) in the a priori ITRS, so its GCRS sample moves by
+// M(t) dEOP with M = itrsToGcrs shiftPartials (pole x, y, their rates and LOD; UT1 itself is a
+// rotation about an axis fixed in the GCRS, which the orbits take up, and stays a priori).
+class EopFrame {
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
+
+ public:
+  EopFrame(const PreciseOrbits& base, const force::EnvironmentProvider& env) {
+    for (const auto& [sat, v] : base.samples)
+      for (const auto& s : v)
+        if (!toGcrs_.count(s.epoch.taiSeconds())) toGcrs_[s.epoch.taiSeconds()] = env.at(s.epoch).itrsToGcrs;
+  }
+  PreciseOrbits corrected(const PreciseOrbits& base, const EopCorrection& eop) const {
+    PreciseOrbits out = base;
+    for (auto& [sat, v] : out.samples)
+      for (auto& s : v) {
+        const Eigen::Matrix3d& t = toGcrs_.at(s.epoch.taiSeconds());
+        s.position += t * eop.terrestrialShift(t.transpose() * s.position, s.epoch);
+      }
+    return out;
+  }
+  // One Gauss-Newton step of the pole for the whole arc, the orbits' own parameters reduced
+  // (Schur complement with each satellite's normal matrix from its fit: N = sum M'WM -
+  // (A'WM)' N_s^-1 (A'WM), b = -sum (M'Wv - (A'WM)' N_s^-1 A'Wv), A the satellite's partials
+  // of its estimated parameters at the samples); applies it and returns its largest
+  // component (mas, mas/day).
+  double update(const PreciseOrbits& fitted, const std::vector<OrbitFitResult>& results, double sigma_m,
+                EopCorrection& eop) const {
+    const double w = 1.0 / (sigma_m * sigma_m);
+    Matrix5 n = Matrix5::Zero();
+    Vector5 b = Vector5::Zero();
+    for (const auto& r : results) {
+      if (!r.fitted || r.normalMatrix.rows() != static_cast<Eigen::Index>(r.designColumns.size())) continue;
+      std::set<double> rejected;
+      for (const auto& x : r.residuals)
+        if (x.rejected) rejected.insert(x.epoch.taiSeconds());
+      const auto np = static_cast<Eigen::Index>(r.designColumns.size());
+      Eigen::MatrixXd atm = Eigen::MatrixXd::Zero(np, 5);
+      Eigen::VectorXd atv = Eigen::VectorXd::Zero(np);
+      for (const auto& s : fitted.samples.at(r.sat)) {
+        if (rejected.count(s.epoch.taiSeconds()) || s.epoch < r.trajectory.start() || r.trajectory.end() < s.epoch) continue;
+        const Eigen::Matrix3d& t = toGcrs_.at(s.epoch.taiSeconds());
+        const Eigen::Matrix<double, 3, 5> m = t * eop.shiftPartials(t.transpose() * s.position, s.epoch);
+        const orbit::State st = r.trajectory.at(s.epoch, true);
+        Eigen::MatrixXd a(3, np);
+        for (Eigen::Index c = 0; c < np; ++c) {
+          const Eigen::Index k = r.designColumns[static_cast<std::size_t>(c)];
+          a.col(c) = k < 6 ? Eigen::Vector3d(st.phi.block<3, 1>(0, k)) : Eigen::Vector3d(st.s.block<3, 1>(0, k - 6));
+        }
+        const Eigen::Vector3d v = s.position - st.position;
+        n += w * m.transpose() * m;
+        b -= w * m.transpose() * v;
+        atm += w * a.transpose() * m;
+        atv += w * a.transpose() * v;
+      }
+      // N_s^-1 on a unit diagonal (metres next to nm/s^2), as estim::NormalEquations solves.
+      const Eigen::MatrixXd full = r.normalMatrix.selfadjointView<Eigen::Upper>();
+      const Eigen::VectorXd d = full.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+      const Eigen::LLT<Eigen::MatrixXd> ns(d.asDiagonal() * full * d.asDiagonal());
+      if (ns.info() != Eigen::Success) continue;
+      const Eigen::MatrixXd dm = d.asDiagonal() * atm;
+      const Eigen::VectorXd dv = d.asDiagonal() * atv;
+      n -= dm.transpose() * ns.solve(dm);
+      b += dm.transpose() * ns.solve(dv);
+    }
+    if (n.trace() <= 0.0) return 0.0;
+    const Vector5 d = n.ldlt().solve(b);
+    eop.xp_mas += d(0);
+    eop.yp_mas += d(1);
+    eop.xpRate_masPerDay += d(2);
+    eop.ypRate_masPerDay += d(3);
+    eop.lod_msPerDay += d(4);
+    return d.head<4>().cwiseAbs().maxCoeff();
+  }
+
+ private:
+  std::map<double, Eigen::Matrix3d> toGcrs_;
+};
 
 }  // namespace
 
@@ -59,23 +166,30 @@ std::vector<ArcFit> fitDays(const FitRequest& request, const DynamicsFactory& dy
     arc.start = centre.epochs.front().time - extra_s;
     arc.end = centre.epochs.back().time + extra_s;
     const PreciseOrbits orbits = preciseOrbitsInGcrs(files, environment, arc.start, arc.end);
-    for (const std::string& sat : satellitesOf(centre, request.sats)) {
-      OrbitFitResult r;
-      r.sat = sat;
-      const auto it = orbits.samples.find(sat);
-      try {
-        SatelliteDynamics dyn = dynamics.make(sat, arc.start, arc.end, request.srp);
-        r = fitOrbit(sat, it == orbits.samples.end() ? std::vector<OrbitSample>{} : it->second,
-                     dyn, environment, arc.start, arc.end, request.fit);
-      } catch (const Error& e) {
-        r.skipReason = e.what();
+    const std::vector<std::string> sats = satellitesOf(centre, request.sats);
+    const std::size_t done0 = done;
+    auto fitAll = [&](const PreciseOrbits& o, const std::string& pass) {
+      done = done0;
+      std::vector<OrbitFitResult> out;
+      for (const std::string& sat : sats) {
+        out.push_back(fitOne(sat, o, arc, dynamics, environment, request));
+        if (progress) progress(++done, total, arc.dayLabel + " " + sat + pass);
       }
-      if (auto m = orbits.manoeuvres.find(sat); m != orbits.manoeuvres.end())
-        r.flags.push_back(fmt::format("manoeuvre: {} epochs flagged in the SP3 dropped", m->second));
-      if (auto m = orbits.missing.find(sat); m != orbits.missing.end() && m->second > 0)
-        r.flags.push_back(fmt::format("missing data: {} epochs without a position", m->second));
-      arc.satellites.push_back(std::move(r));
-      if (progress) progress(++done, total, arc.dayLabel + " " + sat);
+      return out;
+    };
+    if (!request.estimateEop) {
+      arc.satellites = fitAll(orbits, "");
+    } else {
+      // Block iterations: the orbits with the pole fixed, then the pole from their residuals,
+      // until the pole correction changes by less than 1 uas (and 1 uas/day).
+      arc.eop.reference = arc.start + (arc.end - arc.start) / 2.0;
+      arc.eop.estimated = true;
+      const EopFrame frame(orbits, environment);
+      for (int pass = 1; pass <= kMaxEopPasses; ++pass) {
+        arc.satellites = fitAll(frame.corrected(orbits, arc.eop), fmt::format(" (EOP pass {})", pass));
+        arc.eopPasses = pass;
+        if (frame.update(frame.corrected(orbits, arc.eop), arc.satellites, request.fit.sigma_m, arc.eop) < 1e-3) break;
+      }
     }
     arcs.push_back(std::move(arc));
   }
@@ -103,7 +217,8 @@ io::Sp3Data fittedSp3(const ArcFit& arc, const io::Sp3Data& centre,
     for (const auto& r : arc.satellites) {
       if (!r.fitted) continue;
       const orbit::State st = r.trajectory.at(e.time, false);
-      const frames::PositionVelocity pv = rot.toItrs(st.position, st.velocity);
+      frames::PositionVelocity pv = rot.toItrs(st.position, st.velocity);
+      if (arc.eop.estimated) pv.position = arc.eop.correctItrs(pv.position, e.time);
       io::Sp3Record rec;
       rec.sat = r.sat;
       rec.position_m = std::array<double, 3>{pv.position.x(), pv.position.y(), pv.position.z()};

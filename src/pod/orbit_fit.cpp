@@ -171,6 +171,7 @@ OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& 
     apriori[c] = k < 3 ? x0.position(k) : k < 6 ? x0.velocity(k - 3) : dyn.forces.parameter(k - 6).value;
     if (k >= 6) constraint[c] = constraintSigma(design.names[c], options.parameterSigmas, sat);
   }
+  r.designColumns.assign(design.columns.begin(), design.columns.end());
   std::vector<bool> rejected(samples.size(), false);
   double threshold = std::numeric_limits<double>::infinity();
   const Eigen::Matrix3d weight = Eigen::Matrix3d::Identity() / (options.sigma_m * options.sigma_m);
@@ -205,6 +206,7 @@ OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& 
           ne.constrain(static_cast<Eigen::Index>(c),
                        apriori[c] - dyn.forces.parameter(design.columns[c] - 6).value,
                        1.0 / (constraint[c] * constraint[c]));
+      r.normalMatrix = ne.matrix();
       const estim::Solution sol = ne.solve();
       x0.position += sol.dx.segment<3>(0);
       x0.velocity += sol.dx.segment<3>(3);

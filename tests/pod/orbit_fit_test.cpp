@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 
 #include "core/config.hpp"
+#include "io/eop_file.hpp"
 #include "pod/fit_campaign.hpp"
 #include "pod/fit_support.hpp"
 #include "support/real_environment.hpp"
@@ -178,6 +180,67 @@ TEST(OrbitFit, RadialModelsTakeUpTheConstantRadialAcceleration) {
   auto rms = boxWing.rms3d_m;
   std::sort(rms.begin(), rms.end());
   EXPECT_LT(0.5 * (rms[1] + rms[2]), 0.012);  // acceptance 4 of issue 12, on one day
+}
+
+}  // namespace michi::pod
+
+namespace michi::pod {
+
+// The frame of the analysis centre (fit.estimate_eop, michi fit --estimate-eop): CODE's orbits
+// of 2021-210 are in the ITRF of CODE's own EOP, which its ERP file of the same solution gives
+// (COM21684.ERP); michi's a priori is the IERS finals. The pole and LOD the fit estimates
+// with the orbits must be CODE's minus the finals (the second method: the ERP file itself),
+// and the fits must get much closer. Measured 2026-12-22 (32 GPS satellites, ECOM2, 24 h):
+// median 3D RMS 1.23 cm with the finals, 0.65 cm with CODE's ERP as data.eop, 0.61 cm with
+// the EOP estimated (2 passes); xp -0.116 / yp -0.018 mas against CODE - finals -0.123 /
+// -0.046 mas at 12:00.
+TEST(OrbitFit, EstimatedEopIsTheAnalysisCentresFrame) {
+  constexpr const char* kEph = "sp3/code_mgex_2021_207-211/COM21684.EPH";
+  constexpr const char* kErp = "sp3/code_mgex_2021_207-211/COM21684.ERP";
+  constexpr const char* kFinals = "eop/finals.all.iau2000.txt";
+  MICHI_REQUIRE_ENVIRONMENT();
+  MICHI_REQUIRE_DATA(kEph);
+  MICHI_REQUIRE_DATA(kErp);
+  MICHI_REQUIRE_DATA(kFinals);
+  FitRequest req;
+  req.files.push_back(io::readSp3(test::dataFile(kEph), *test::realTimeScales()));
+  for (const auto& s : req.files[0].header.satellites)
+    if (s.id[0] == 'G') req.sats.push_back(s.id);
+  req.srp = "ecom2";
+  auto median = [](const ArcFit& arc) {
+    std::vector<double> v;
+    for (const auto& r : arc.satellites)
+      if (r.fitted) v.push_back(r.rms3d_m);
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double plain = median(fitDays(req, test_support::factory(), test::realEnvironment())[0]);
+  req.estimateEop = true;
+  const auto arcs = fitDays(req, test_support::factory(), test::realEnvironment());
+  ASSERT_EQ(arcs.size(), 1u);
+  const EopCorrection& e = arcs[0].eop;
+  ASSERT_TRUE(e.estimated);
+  EXPECT_LE(arcs[0].eopPasses, 3);
+  const double withEop = median(arcs[0]);
+  EXPECT_LT(withEop, 0.7 * plain) << "finals " << plain << " m, estimated " << withEop << " m";
+  // CODE's ERP minus the finals at 2021-07-29 12:00 (MJD 59424.5; the finals linear between
+  // their daily values), LOD from the UT1 of both over the day.
+  const io::EopData code = io::readEop(test::dataFile(kErp)), finals = io::readEop(test::dataFile(kFinals));
+  auto row = [](const io::EopData& d, double mjd) {
+    for (const auto& r : d.rows)
+      if (std::abs(r.mjdUtc - mjd) < 1e-6) return r;
+    ADD_FAILURE() << d.source << ": no row at MJD " << mjd;
+    return io::EopRow{};
+  };
+  const double kMas = io::kMasToRad;
+  const io::EopRow c0 = row(code, 59424.0), c5 = row(code, 59424.5), c1 = row(code, 59425.0);
+  const io::EopRow f0 = row(finals, 59424.0), f1 = row(finals, 59425.0);
+  const double dxp = (c5.xp_rad - (f0.xp_rad + f1.xp_rad) / 2) / kMas;
+  const double dyp = (c5.yp_rad - (f0.yp_rad + f1.yp_rad) / 2) / kMas;
+  const double dlod_ms = (-(c1.ut1MinusUtc_s - c0.ut1MinusUtc_s) + (f1.ut1MinusUtc_s - f0.ut1MinusUtc_s)) * 1e3;
+  EXPECT_NEAR(e.xp_mas, dxp, 0.04) << "CODE - finals " << dxp;
+  EXPECT_NEAR(e.yp_mas, dyp, 0.04) << "CODE - finals " << dyp;
+  EXPECT_NEAR(e.lod_msPerDay, dlod_ms, 0.01) << "CODE - finals " << dlod_ms;
 }
 
 }  // namespace michi::pod
