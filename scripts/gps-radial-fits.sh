@@ -14,7 +14,8 @@
 #   none      antenna_thrust false, earth_radiation false
 #   plate     earth_radiation_surfaces earth_facing_plate (michi before issue 12)
 #   boxwing   earth_radiation_surfaces boxwing (the default)
-# and each with "_const": dynamics.constant_radial true.
+# and each with "_const": dynamics.constant_radial true; "_eop" (after it, e.g. boxwing_const_eop):
+# the pole, its rates and LOD of the SP3's own frame estimated (michi fit --estimate-eop).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 michi="${1:-$here/build/michi}"
@@ -43,11 +44,12 @@ gps_sats() {  # the GPS PRNs of the SP3 files (header '+' lines; head closes the
 }
 
 for variant in ${GPS_VARIANTS:-plate plate_const boxwing boxwing_const none_const}; do
-  base="${variant%_const}"
+  base="${variant%%_*}"
   cfg="$out/config_$base.yaml"
   variant_config "$base" > "$cfg"
   flags=()
-  [[ "$variant" == *_const ]] && flags+=(--const-radial)
+  [[ "$variant" == *_const* ]] && flags+=(--const-radial)
+  [[ "$variant" == *_eop* ]] && flags+=(--estimate-eop)
   for set in ${GPS_SETS:-cod2020 cod2021a cod2021b wum2020 wum2019}; do
     json="$out/fit_${set}_${variant}.json"
     if [[ -s "$json" && -z "${GPS_REFIT:-}" ]]; then echo "have $json"; continue; fi

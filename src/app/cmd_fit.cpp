@@ -285,10 +285,10 @@ void addFitCommand(CLI::App& app, Context& ctx) {
     printTable(arcs);
     for (const auto& arc : arcs)
       if (arc.eop.estimated)
-        std::cout << fmt::format("{}: EOP of the SP3 frame (corrections to the a priori at {}, {} passes): "
+        std::cout << fmt::format("{}: EOP of the SP3 frame (corrections to the a priori at {}, {} passes, {} satellites): "
                                  "xp {:+.3f} mas, yp {:+.3f} mas, rates {:+.3f} / {:+.3f} mas/day, LOD {:+.4f} ms/day\n",
                                  arc.dayLabel, scales.iso(arc.eop.reference, time::TimeScale::GPST, 0), arc.eopPasses,
-                                 arc.eop.xp_mas, arc.eop.yp_mas, arc.eop.xpRate_masPerDay, arc.eop.ypRate_masPerDay,
+                                 arc.eopSatellites, arc.eop.xp_mas, arc.eop.yp_mas, arc.eop.xpRate_masPerDay, arc.eop.ypRate_masPerDay,
                                  arc.eop.lod_msPerDay);
     std::vector<pod::Overlap> overlaps;
     if (a->overlaps) {
@@ -310,7 +310,7 @@ void addFitCommand(CLI::App& app, Context& ctx) {
       for (const auto& arc : arcs)
         if (arc.eop.estimated)
           j["eop"].push_back({{"day", arc.dayLabel}, {"reference", scales.iso(arc.eop.reference, time::TimeScale::GPST, 0)},
-                              {"passes", arc.eopPasses}, {"xp_mas", arc.eop.xp_mas}, {"yp_mas", arc.eop.yp_mas},
+                              {"passes", arc.eopPasses}, {"satellites", arc.eopSatellites}, {"xp_mas", arc.eop.xp_mas}, {"yp_mas", arc.eop.yp_mas},
                               {"xp_rate_mas_per_day", arc.eop.xpRate_masPerDay},
                               {"yp_rate_mas_per_day", arc.eop.ypRate_masPerDay}, {"lod_ms_per_day", arc.eop.lod_msPerDay}});
       j["arc_h"] = req.arc_h;

@@ -82,8 +82,18 @@ class EopFrame {
     const double w = 1.0 / (sigma_m * sigma_m);
     Matrix5 n = Matrix5::Zero();
     Vector5 b = Vector5::Zero();
+    // A satellite whose fit failed the model (a manoeuvre, metres off) would carry its misfit
+    // into the frame: only fits within 5 x the median RMS (at least 5 cm) take part.
+    std::vector<double> rms;
+    for (const auto& r : results)
+      if (r.fitted) rms.push_back(r.rms3d_m);
+    if (rms.empty()) return 0.0;
+    std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2), rms.end());
+    const double limit = std::max(0.05, 5.0 * rms[rms.size() / 2]);
+    used_ = 0;
     for (const auto& r : results) {
-      if (!r.fitted || r.normalMatrix.rows() != static_cast<Eigen::Index>(r.designColumns.size())) continue;
+      if (!r.fitted || r.rms3d_m > limit || r.normalMatrix.rows() != static_cast<Eigen::Index>(r.designColumns.size())) continue;
+      ++used_;
       std::set<double> rejected;
       for (const auto& x : r.residuals)
         if (x.rejected) rejected.insert(x.epoch.taiSeconds());
@@ -126,8 +136,12 @@ class EopFrame {
     return d.head<4>().cwiseAbs().maxCoeff();
   }
 
+  // Satellites in the last update.
+  int used() const { return used_; }
+
  private:
   std::map<double, Eigen::Matrix3d> toGcrs_;
+  mutable int used_ = 0;
 };
 
 }  // namespace
@@ -188,7 +202,9 @@ std::vector<ArcFit> fitDays(const FitRequest& request, const DynamicsFactory& dy
       for (int pass = 1; pass <= kMaxEopPasses; ++pass) {
         arc.satellites = fitAll(frame.corrected(orbits, arc.eop), fmt::format(" (EOP pass {})", pass));
         arc.eopPasses = pass;
-        if (frame.update(frame.corrected(orbits, arc.eop), arc.satellites, request.fit.sigma_m, arc.eop) < 1e-3) break;
+        const double step = frame.update(frame.corrected(orbits, arc.eop), arc.satellites, request.fit.sigma_m, arc.eop);
+        arc.eopSatellites = frame.used();
+        if (step < 1e-3) break;
       }
     }
     arcs.push_back(std::move(arc));

@@ -38,6 +38,7 @@ struct ArcFit {
   std::vector<OrbitFitResult> satellites;
   EopCorrection eop;                 // estimated (FitRequest::estimateEop) pole and rates
   int eopPasses = 0;                 // fits of the whole arc that estimated them
+  int eopSatellites = 0;             // satellites that determined them (fits within 5 x the median)
 };
 
 // progress(done, total, what) is called after each satellite.
