@@ -293,7 +293,7 @@ void addFitCommand(CLI::App& app, Context& ctx) {
     std::vector<pod::Overlap> overlaps;
     if (a->overlaps) {
       if (req.arc_h <= 24.0) throw Error("--overlaps needs arcs longer than a day: --arc 30h");
-      overlaps = pod::orbitOverlaps(arcs);
+      overlaps = pod::orbitOverlaps(arcs, 300.0, env.get());
       printOverlaps(overlaps);
     }
     if (!a->json.empty()) {

@@ -15,8 +15,18 @@ const OrbitFitResult* find(const ArcFit& arc, const std::string& sat) {
   return nullptr;
 }
 
-Overlap compare(const OrbitFitResult& a, const OrbitFitResult& b, const time::Epoch& from,
-                const time::Epoch& to, double step_s) {
+// A GCRS position of an arc in the frame of its estimated EOP, expressed with the a priori
+// rotation (r - T shift(T' r)): what its SP3 would give, rotated back with the a priori EOP.
+Eigen::Vector3d inArcFrame(const ArcFit& arc, const Eigen::Vector3d& r, const time::Epoch& t,
+                           const force::EnvironmentProvider* env) {
+  if (!env || !arc.eop.estimated) return r;
+  const Eigen::Matrix3d tr = env->at(t).itrsToGcrs;
+  return r - tr * arc.eop.terrestrialShift(tr.transpose() * r, t);
+}
+
+Overlap compare(const ArcFit& arcA, const OrbitFitResult& a, const ArcFit& arcB, const OrbitFitResult& b,
+                const time::Epoch& from, const time::Epoch& to, double step_s,
+                const force::EnvironmentProvider* env) {
   Overlap o;
   o.sat = a.sat;
   Eigen::Vector3d ss = Eigen::Vector3d::Zero();
@@ -25,7 +35,7 @@ Overlap compare(const OrbitFitResult& a, const OrbitFitResult& b, const time::Ep
     const orbit::State sb = b.trajectory.at(t, false);
     // The frame of the later arc: differences are small, either frame gives the same figures.
     const frames::OrbitFrame frame(sb.position, sb.velocity);
-    ss += frame.toRac(sa.position - sb.position).cwiseAbs2();
+    ss += frame.toRac(inArcFrame(arcA, sa.position, t, env) - inArcFrame(arcB, sb.position, t, env)).cwiseAbs2();
     ++o.samples;
   }
   if (o.samples == 0) return o;
@@ -39,7 +49,8 @@ Overlap compare(const OrbitFitResult& a, const OrbitFitResult& b, const time::Ep
 
 }  // namespace
 
-std::vector<Overlap> orbitOverlaps(const std::vector<ArcFit>& arcs, double step_s) {
+std::vector<Overlap> orbitOverlaps(const std::vector<ArcFit>& arcs, double step_s,
+                                   const force::EnvironmentProvider* environment) {
   std::vector<Overlap> out;
   for (std::size_t d = 0; d + 1 < arcs.size(); ++d) {
     const ArcFit& first = arcs[d];
@@ -53,7 +64,7 @@ std::vector<Overlap> orbitOverlaps(const std::vector<ArcFit>& arcs, double step_
       if (!b) continue;
       const time::Epoch lo = std::max({from, a.trajectory.start(), b->trajectory.start()});
       const time::Epoch hi = std::min({to, a.trajectory.end(), b->trajectory.end()});
-      Overlap o = compare(a, *b, lo, hi, step_s);
+      Overlap o = compare(first, a, second, *b, lo, hi, step_s, environment);
       o.days = first.dayLabel + "/" + second.dayLabel;
       if (o.samples > 0) out.push_back(o);
     }

@@ -18,7 +18,10 @@ struct Overlap {
 };
 
 // For every pair of consecutive arcs and every satellite fitted in both, the overlap statistics
-// sampled every step_s over the common span of the two arcs.
-std::vector<Overlap> orbitOverlaps(const std::vector<ArcFit>& arcs, double step_s = 300.0);
+// sampled every step_s over the common span of the two arcs. Arcs with estimated EOP
+// (ArcFit::eop) are compared in the terrestrial frame of each one's EOP, as the SP3 products
+// would be (environment needed then; without it, in the GCRS).
+std::vector<Overlap> orbitOverlaps(const std::vector<ArcFit>& arcs, double step_s = 300.0,
+                                   const force::EnvironmentProvider* environment = nullptr);
 
 }  // namespace michi::pod
