@@ -11,6 +11,7 @@
 #include "core/config.hpp"
 #include "io/eop_file.hpp"
 #include "pod/fit_campaign.hpp"
+#include "pod/overlaps.hpp"
 #include "pod/fit_support.hpp"
 #include "support/real_environment.hpp"
 
@@ -241,6 +242,66 @@ TEST(OrbitFit, EstimatedEopIsTheAnalysisCentresFrame) {
   EXPECT_NEAR(e.xp_mas, dxp, 0.04) << "CODE - finals " << dxp;
   EXPECT_NEAR(e.yp_mas, dyp, 0.04) << "CODE - finals " << dyp;
   EXPECT_NEAR(e.lod_msPerDay, dlod_ms, 0.01) << "CODE - finals " << dlod_ms;
+}
+
+}  // namespace michi::pod
+
+namespace michi::pod {
+
+// Overlaps of arcs with estimated EOP (fit.estimate_eop) are compared in each arc's frame, as
+// their SP3 products: the 3D RMS of orbitOverlaps must be the RMS of the ITRS differences of
+// the two arcs' fitted SP3 (fittedSp3, each in its own frame) at the same epochs, a second
+// computation through the product; and the frame correction must matter (the two days' pole
+// estimates differ by ~0.1 mas: millimetres to centimetres at GPS altitude).
+TEST(OrbitFit, OverlapsOfEstimatedFramesAreThoseOfTheProducts) {
+  constexpr const char* kWum098 = "sp3/wum_2019_097-106/WUM0MGXFIN_20190980000_01D_15M_ORB.SP3";
+  constexpr const char* kWum099 = "sp3/wum_2019_097-106/WUM0MGXFIN_20190990000_01D_15M_ORB.SP3";
+  MICHI_REQUIRE_ENVIRONMENT();
+  MICHI_REQUIRE_DATA(test_support::kWum097);
+  MICHI_REQUIRE_DATA(kWum098);
+  MICHI_REQUIRE_DATA(kWum099);
+  const auto& scales = *test::realTimeScales();
+  FitRequest req;
+  for (const char* f : {test_support::kWum097, kWum098, kWum099}) req.files.push_back(io::readSp3(test::dataFile(f), scales));
+  req.sats = {"G01", "G05", "G12", "G25", "G30", "G31"};
+  req.srp = "ecom2";
+  req.arc_h = 30.0;
+  req.onlyDay = "";
+  req.estimateEop = true;
+  auto arcs = fitDays(req, test_support::factory(), test::realEnvironment());
+  ASSERT_EQ(arcs.size(), 3u);
+  arcs.pop_back();  // 097 and 098: the pair 097/098
+  ASSERT_TRUE(arcs[0].eop.estimated && arcs[1].eop.estimated);
+  const auto& env = test::realEnvironment();
+  const auto framed = orbitOverlaps(arcs, 900.0, &env), inGcrs = orbitOverlaps(arcs, 900.0);
+  ASSERT_EQ(framed.size(), req.sats.size());
+  // The products over the common 6 h at the same 15 min epochs.
+  const time::Epoch from = std::max(arcs[0].start, arcs[1].start), to = std::min(arcs[0].end, arcs[1].end);
+  io::Sp3Data span;
+  span.header = arcs[1].centre->header;
+  for (time::Epoch t = from; !(to < t); t += 900.0) {
+    io::Sp3Epoch e;
+    e.time = t;
+    span.epochs.push_back(e);
+  }
+  const io::Sp3Data a = fittedSp3(arcs[0], span, env), b = fittedSp3(arcs[1], span, env);
+  double maxFrameEffect = 0.0;
+  for (std::size_t k = 0; k < framed.size(); ++k) {
+    const std::string& sat = framed[k].sat;
+    double ss = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < span.epochs.size(); ++i)
+      for (const auto& ra : a.epochs[i].records)
+        for (const auto& rb : b.epochs[i].records)
+          if (ra.sat == sat && rb.sat == sat) {
+            for (int c = 0; c < 3; ++c) ss += std::pow((*ra.position_m)[c] - (*rb.position_m)[c], 2);
+            ++n;
+          }
+    ASSERT_EQ(n, framed[k].samples) << sat;
+    EXPECT_NEAR(framed[k].rms3d_m, std::sqrt(ss / static_cast<double>(n)), 1e-4) << sat;
+    maxFrameEffect = std::max(maxFrameEffect, std::abs(framed[k].rms3d_m - inGcrs[k].rms3d_m));
+  }
+  EXPECT_GT(maxFrameEffect, 1e-4);
 }
 
 }  // namespace michi::pod
