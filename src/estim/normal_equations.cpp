@@ -64,6 +64,7 @@ Solution NormalEquations::solve() const {
   const double dof = static_cast<double>(observations_) - static_cast<double>(size());
   s.sigma0 = dof > 0 ? std::sqrt(s.vPv / dof) : 0.0;
   s.covariance = s.sigma0 * s.sigma0 * inv;
+  s.normalInverse = inv;
   s.sigma = s.covariance.diagonal().cwiseSqrt();
   return s;
 }

@@ -12,6 +12,7 @@ namespace michi::estim {
 struct Solution {
   Eigen::VectorXd dx;          // the correction to the parameters
   Eigen::MatrixXd covariance;  // sigma0^2 N^-1 (a posteriori)
+  Eigen::MatrixXd normalInverse;  // N^-1 itself (a priori unit weight)
   Eigen::VectorXd sigma;       // sqrt(diag(covariance))
   double sigma0 = 0.0;         // a posteriori unit weight std: sqrt(vPv / (obs - params))
   double vPv = 0.0;            // weighted sum of squared residuals after the correction

@@ -75,10 +75,13 @@ class EopFrame {
   // One Gauss-Newton step of the pole for the whole arc, the orbits' own parameters reduced
   // (Schur complement with each satellite's normal matrix from its fit: N = sum M'WM -
   // (A'WM)' N_s^-1 (A'WM), b = -sum (M'Wv - (A'WM)' N_s^-1 A'Wv), A the satellite's partials
-  // of its estimated parameters at the samples); applies it and returns its largest
-  // component (mas, mas/day).
-  double update(const PreciseOrbits& fitted, const std::vector<OrbitFitResult>& results, double sigma_m,
-                EopCorrection& eop) const {
+  // of its estimated parameters at the samples); applies it.
+  struct Step {
+    double largest = 0.0;  // mas, mas/day
+    int satellites = 0;    // that took part
+  };
+  Step update(const PreciseOrbits& fitted, const std::vector<OrbitFitResult>& results, double sigma_m,
+              EopCorrection& eop) const {
     const double w = 1.0 / (sigma_m * sigma_m);
     Matrix5 n = Matrix5::Zero();
     Vector5 b = Vector5::Zero();
@@ -87,13 +90,13 @@ class EopFrame {
     std::vector<double> rms;
     for (const auto& r : results)
       if (r.fitted) rms.push_back(r.rms3d_m);
-    if (rms.empty()) return 0.0;
+    Step step;
+    if (rms.empty()) return step;
     std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2), rms.end());
     const double limit = std::max(0.05, 5.0 * rms[rms.size() / 2]);
-    used_ = 0;
     for (const auto& r : results) {
-      if (!r.fitted || r.rms3d_m > limit || r.normalMatrix.rows() != static_cast<Eigen::Index>(r.designColumns.size())) continue;
-      ++used_;
+      if (!r.fitted || r.rms3d_m > limit || r.normalInverse.rows() != static_cast<Eigen::Index>(r.designColumns.size())) continue;
+      ++step.satellites;
       std::set<double> rejected;
       for (const auto& x : r.residuals)
         if (x.rejected) rejected.insert(x.epoch.taiSeconds());
@@ -105,43 +108,29 @@ class EopFrame {
         const Eigen::Matrix3d& t = toGcrs_.at(s.epoch.taiSeconds());
         const Eigen::Matrix<double, 3, 5> m = t * eop.shiftPartials(t.transpose() * s.position, s.epoch);
         const orbit::State st = r.trajectory.at(s.epoch, true);
-        Eigen::MatrixXd a(3, np);
-        for (Eigen::Index c = 0; c < np; ++c) {
-          const Eigen::Index k = r.designColumns[static_cast<std::size_t>(c)];
-          a.col(c) = k < 6 ? Eigen::Vector3d(st.phi.block<3, 1>(0, k)) : Eigen::Vector3d(st.s.block<3, 1>(0, k - 6));
-        }
+        const Eigen::MatrixXd a = positionPartials(st, r.designColumns);
         const Eigen::Vector3d v = s.position - st.position;
         n += w * m.transpose() * m;
         b -= w * m.transpose() * v;
         atm += w * a.transpose() * m;
         atv += w * a.transpose() * v;
       }
-      // N_s^-1 on a unit diagonal (metres next to nm/s^2), as estim::NormalEquations solves.
-      const Eigen::MatrixXd full = r.normalMatrix.selfadjointView<Eigen::Upper>();
-      const Eigen::VectorXd d = full.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
-      const Eigen::LLT<Eigen::MatrixXd> ns(d.asDiagonal() * full * d.asDiagonal());
-      if (ns.info() != Eigen::Success) continue;
-      const Eigen::MatrixXd dm = d.asDiagonal() * atm;
-      const Eigen::VectorXd dv = d.asDiagonal() * atv;
-      n -= dm.transpose() * ns.solve(dm);
-      b += dm.transpose() * ns.solve(dv);
+      n -= atm.transpose() * r.normalInverse * atm;
+      b += atm.transpose() * r.normalInverse * atv;
     }
-    if (n.trace() <= 0.0) return 0.0;
+    if (n.trace() <= 0.0) return step;
     const Vector5 d = n.ldlt().solve(b);
     eop.xp_mas += d(0);
     eop.yp_mas += d(1);
     eop.xpRate_masPerDay += d(2);
     eop.ypRate_masPerDay += d(3);
     eop.lod_msPerDay += d(4);
-    return d.head<4>().cwiseAbs().maxCoeff();
+    step.largest = d.head<4>().cwiseAbs().maxCoeff();
+    return step;
   }
-
-  // Satellites in the last update.
-  int used() const { return used_; }
 
  private:
   std::map<double, Eigen::Matrix3d> toGcrs_;
-  mutable int used_ = 0;
 };
 
 }  // namespace
@@ -200,11 +189,12 @@ std::vector<ArcFit> fitDays(const FitRequest& request, const DynamicsFactory& dy
       arc.eop.estimated = true;
       const EopFrame frame(orbits, environment);
       for (int pass = 1; pass <= kMaxEopPasses; ++pass) {
-        arc.satellites = fitAll(frame.corrected(orbits, arc.eop), fmt::format(" (EOP pass {})", pass));
+        const PreciseOrbits corrected = frame.corrected(orbits, arc.eop);
+        arc.satellites = fitAll(corrected, fmt::format(" (EOP pass {})", pass));
         arc.eopPasses = pass;
-        const double step = frame.update(frame.corrected(orbits, arc.eop), arc.satellites, request.fit.sigma_m, arc.eop);
-        arc.eopSatellites = frame.used();
-        if (step < 1e-3) break;
+        const EopFrame::Step step = frame.update(corrected, arc.satellites, request.fit.sigma_m, arc.eop);
+        arc.eopSatellites = step.satellites;
+        if (step.largest < 1e-3) break;
       }
     }
     arcs.push_back(std::move(arc));

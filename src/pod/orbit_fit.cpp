@@ -140,6 +140,16 @@ OrbitFitOptions OrbitFitOptions::fromConfig(const Config& root) {
   return o;
 }
 
+Eigen::MatrixXd positionPartials(const orbit::State& st, const std::vector<Eigen::Index>& columns) {
+  Eigen::MatrixXd a(3, static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const Eigen::Index k = columns[c];
+    a.col(static_cast<Eigen::Index>(c)) = k < 6 ? Eigen::Vector3d(st.phi.block<3, 1>(0, k))
+                                                : Eigen::Vector3d(st.s.block<3, 1>(0, k - 6));
+  }
+  return a;
+}
+
 OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& samples,
                         SatelliteDynamics& dyn, const force::EnvironmentProvider& environment,
                         const time::Epoch& start, const time::Epoch& end,
@@ -187,15 +197,7 @@ OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& 
         const Eigen::Vector3d l = samples[i].position - st.position;
         rejected[i] = l.norm() > threshold;
         if (rejected[i]) continue;
-        Eigen::MatrixXd a(3, static_cast<Eigen::Index>(design.columns.size()));
-        for (std::size_t c = 0; c < design.columns.size(); ++c) {
-          const Eigen::Index k = design.columns[c];
-          if (k < 6)
-            a.col(static_cast<Eigen::Index>(c)) = st.phi.block<3, 1>(0, k);
-          else
-            a.col(static_cast<Eigen::Index>(c)) = st.s.block<3, 1>(0, k - 6);
-        }
-        ne.add(a, l, weight);
+        ne.add(positionPartials(st, r.designColumns), l, weight);
         ss += l.squaredNorm();
         ++used;
       }
@@ -206,8 +208,8 @@ OrbitFitResult fitOrbit(const std::string& sat, const std::vector<OrbitSample>& 
           ne.constrain(static_cast<Eigen::Index>(c),
                        apriori[c] - dyn.forces.parameter(design.columns[c] - 6).value,
                        1.0 / (constraint[c] * constraint[c]));
-      r.normalMatrix = ne.matrix();
       const estim::Solution sol = ne.solve();
+      r.normalInverse = sol.normalInverse;
       x0.position += sol.dx.segment<3>(0);
       x0.velocity += sol.dx.segment<3>(3);
       for (std::size_t c = 6; c < design.columns.size(); ++c)

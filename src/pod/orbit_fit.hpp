@@ -69,13 +69,17 @@ struct OrbitFitResult {
   std::vector<std::pair<std::string, double>> meanRadial_mps2;
   std::vector<OrbitResidual> residuals;
   orbit::Trajectory trajectory;  // the fitted orbit (empty when not fitted)
-  // The last iteration's normal matrix (upper triangle; weights 1/sigma_m^2, constraints
-  // included) and its
-  // columns in the trajectory's partials (0-5: the state, 6 + j: force parameter j), so that a
-  // caller can estimate parameters common to several satellites (fit_campaign's EOP).
-  Eigen::MatrixXd normalMatrix;
+  // The inverse of the last iteration's normal matrix (weights 1/sigma_m^2, constraints
+  // included) and its columns in the trajectory's partials (0-5: the state, 6 + j: force
+  // parameter j), so that a caller can estimate parameters common to several satellites
+  // (fit_campaign's EOP).
+  Eigen::MatrixXd normalInverse;
   std::vector<Eigen::Index> designColumns;
 };
+
+// The 3 x n partials of the position at st with respect to the estimated columns (0-5: the
+// initial state, 6 + j: force parameter j; OrbitFitResult::designColumns).
+Eigen::MatrixXd positionPartials(const orbit::State& st, const std::vector<Eigen::Index>& columns);
 
 // Fits sat over [start, end] from samples (GCRS). Never throws for the satellite's own
 // problems: they end up in skipReason.

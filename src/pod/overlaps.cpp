@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "frames/orbit_frame.hpp"
 
@@ -16,12 +17,12 @@ const OrbitFitResult* find(const ArcFit& arc, const std::string& sat) {
 }
 
 // A GCRS position of an arc in the frame of its estimated EOP, expressed with the a priori
-// rotation (r - T shift(T' r)): what its SP3 would give, rotated back with the a priori EOP.
+// rotation tr = itrsToGcrs (r - tr shift(tr' r)): what its SP3 would give, rotated back with the
+// a priori EOP.
 Eigen::Vector3d inArcFrame(const ArcFit& arc, const Eigen::Vector3d& r, const time::Epoch& t,
-                           const force::EnvironmentProvider* env) {
-  if (!env || !arc.eop.estimated) return r;
-  const Eigen::Matrix3d tr = env->at(t).itrsToGcrs;
-  return r - tr * arc.eop.terrestrialShift(tr.transpose() * r, t);
+                           const std::optional<Eigen::Matrix3d>& tr) {
+  if (!tr || !arc.eop.estimated) return r;
+  return r - *tr * arc.eop.terrestrialShift(tr->transpose() * r, t);
 }
 
 Overlap compare(const ArcFit& arcA, const OrbitFitResult& a, const ArcFit& arcB, const OrbitFitResult& b,
@@ -35,7 +36,9 @@ Overlap compare(const ArcFit& arcA, const OrbitFitResult& a, const ArcFit& arcB,
     const orbit::State sb = b.trajectory.at(t, false);
     // The frame of the later arc: differences are small, either frame gives the same figures.
     const frames::OrbitFrame frame(sb.position, sb.velocity);
-    ss += frame.toRac(inArcFrame(arcA, sa.position, t, env) - inArcFrame(arcB, sb.position, t, env)).cwiseAbs2();
+    std::optional<Eigen::Matrix3d> tr;
+    if (env && (arcA.eop.estimated || arcB.eop.estimated)) tr = env->at(t).itrsToGcrs;
+    ss += frame.toRac(inArcFrame(arcA, sa.position, t, tr) - inArcFrame(arcB, sb.position, t, tr)).cwiseAbs2();
     ++o.samples;
   }
   if (o.samples == 0) return o;
